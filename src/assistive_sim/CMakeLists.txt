@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.16)
+project(assistive_sim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(Bullet REQUIRED)
+find_package(fcl REQUIRED)
+find_package(assimp REQUIRED)
+find_package(Eigen3 3.3 NO_MODULE REQUIRED)
+find_package(jaco_model CONFIG REQUIRED)
+find_package(human_model CONFIG REQUIRED)
+
+add_library(assistive_sim
+  src/dependency_check.cpp
+)
+add_library(assistive_sim::assistive_sim ALIAS assistive_sim)
+target_compile_options(assistive_sim PRIVATE -Wall -Wextra -Wpedantic)
+target_include_directories(assistive_sim PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(assistive_sim PUBLIC ${BULLET_LIBRARIES} fcl assimp::assimp Eigen3::Eigen jaco_model::jaco_model human_model::human_model)
+target_include_directories(assistive_sim SYSTEM PUBLIC ${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR})
+set_target_properties(assistive_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS assistive_sim EXPORT assistive_simTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT assistive_simTargets NAMESPACE assistive_sim:: DESTINATION share/assistive_sim/cmake)
+configure_package_config_file(cmake/assistive_simConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/assistive_simConfig.cmake
+  INSTALL_DESTINATION share/assistive_sim/cmake)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/assistive_simConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES
+  ${CMAKE_CURRENT_BINARY_DIR}/assistive_simConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/assistive_simConfigVersion.cmake
+  DESTINATION share/assistive_sim/cmake)
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_executable(test_assistive_sim
+    test/test_dependency_check.cpp
+  )
+  target_link_libraries(test_assistive_sim PRIVATE assistive_sim GTest::gtest_main GTest::gmock)
+  gtest_discover_tests(test_assistive_sim DISCOVERY_TIMEOUT 60)
+endif()

@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.16)
+project(ddpm_policy VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(nn_core CONFIG REQUIRED)
+
+add_library(ddpm_policy
+  src/dependency_check.cpp
+)
+add_library(ddpm_policy::ddpm_policy ALIAS ddpm_policy)
+target_compile_options(ddpm_policy PRIVATE -Wall -Wextra -Wpedantic)
+target_include_directories(ddpm_policy PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(ddpm_policy PUBLIC nn_core::nn_core)
+set_target_properties(ddpm_policy PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS ddpm_policy EXPORT ddpm_policyTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT ddpm_policyTargets NAMESPACE ddpm_policy:: DESTINATION share/ddpm_policy/cmake)
+configure_package_config_file(cmake/ddpm_policyConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/ddpm_policyConfig.cmake
+  INSTALL_DESTINATION share/ddpm_policy/cmake)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ddpm_policyConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES
+  ${CMAKE_CURRENT_BINARY_DIR}/ddpm_policyConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/ddpm_policyConfigVersion.cmake
+  DESTINATION share/ddpm_policy/cmake)
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_executable(test_ddpm_policy
+    test/test_dependency_check.cpp
+  )
+  target_link_libraries(test_ddpm_policy PRIVATE ddpm_policy GTest::gtest_main GTest::gmock)
+  gtest_discover_tests(test_ddpm_policy DISCOVERY_TIMEOUT 60)
+endif()

@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.16)
+project(distill_pipeline VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(nn_core CONFIG REQUIRED)
+find_package(ppo CONFIG REQUIRED)
+find_package(ddpm_policy CONFIG REQUIRED)
+find_package(assistive_sim CONFIG REQUIRED)
+find_package(eval CONFIG REQUIRED)
+
+add_library(distill_pipeline
+  src/dependency_check.cpp
+)
+add_library(distill_pipeline::distill_pipeline ALIAS distill_pipeline)
+target_compile_options(distill_pipeline PRIVATE -Wall -Wextra -Wpedantic)
+target_include_directories(distill_pipeline PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(distill_pipeline PUBLIC nn_core::nn_core ppo::ppo ddpm_policy::ddpm_policy assistive_sim::assistive_sim eval::eval)
+set_target_properties(distill_pipeline PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS distill_pipeline EXPORT distill_pipelineTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT distill_pipelineTargets NAMESPACE distill_pipeline:: DESTINATION share/distill_pipeline/cmake)
+configure_package_config_file(cmake/distill_pipelineConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/distill_pipelineConfig.cmake
+  INSTALL_DESTINATION share/distill_pipeline/cmake)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/distill_pipelineConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES
+  ${CMAKE_CURRENT_BINARY_DIR}/distill_pipelineConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/distill_pipelineConfigVersion.cmake
+  DESTINATION share/distill_pipeline/cmake)
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_executable(test_distill_pipeline
+    test/test_dependency_check.cpp
+  )
+  target_link_libraries(test_distill_pipeline PRIVATE distill_pipeline GTest::gtest_main GTest::gmock)
+  gtest_discover_tests(test_distill_pipeline DISCOVERY_TIMEOUT 60)
+endif()

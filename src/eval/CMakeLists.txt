@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.16)
+project(eval VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(assistive_sim CONFIG REQUIRED)
+
+add_library(eval
+  src/dependency_check.cpp
+)
+add_library(eval::eval ALIAS eval)
+target_compile_options(eval PRIVATE -Wall -Wextra -Wpedantic)
+target_include_directories(eval PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(eval PUBLIC assistive_sim::assistive_sim)
+set_target_properties(eval PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS eval EXPORT evalTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT evalTargets NAMESPACE eval:: DESTINATION share/eval/cmake)
+configure_package_config_file(cmake/evalConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/evalConfig.cmake
+  INSTALL_DESTINATION share/eval/cmake)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/evalConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES
+  ${CMAKE_CURRENT_BINARY_DIR}/evalConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/evalConfigVersion.cmake
+  DESTINATION share/eval/cmake)
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_executable(test_eval
+    test/test_dependency_check.cpp
+  )
+  target_link_libraries(test_eval PRIVATE eval GTest::gtest_main GTest::gmock)
+  gtest_discover_tests(test_eval DISCOVERY_TIMEOUT 60)
+endif()

@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.16)
+project(ppo VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(nn_core CONFIG REQUIRED)
+
+add_library(ppo
+  src/dependency_check.cpp
+)
+add_library(ppo::ppo ALIAS ppo)
+target_compile_options(ppo PRIVATE -Wall -Wextra -Wpedantic)
+target_include_directories(ppo PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(ppo PUBLIC nn_core::nn_core)
+set_target_properties(ppo PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS ppo EXPORT ppoTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT ppoTargets NAMESPACE ppo:: DESTINATION share/ppo/cmake)
+configure_package_config_file(cmake/ppoConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/ppoConfig.cmake
+  INSTALL_DESTINATION share/ppo/cmake)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ppoConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES
+  ${CMAKE_CURRENT_BINARY_DIR}/ppoConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/ppoConfigVersion.cmake
+  DESTINATION share/ppo/cmake)
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_executable(test_ppo
+    test/test_dependency_check.cpp
+  )
+  target_link_libraries(test_ppo PRIVATE ppo GTest::gtest_main GTest::gmock)
+  gtest_discover_tests(test_ppo DISCOVERY_TIMEOUT 60)
+endif()
