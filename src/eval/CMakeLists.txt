@@ -9,16 +9,30 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 find_package(assistive_sim CONFIG REQUIRED)
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+find_package(Threads REQUIRED)
 
 add_library(eval
+  src/atomic_file.cpp
+  src/bootstrap_interval.cpp
   src/dependency_check.cpp
+  src/episode_metrics.cpp
+  src/episodes_csv.cpp
+  src/evaluation.cpp
+  src/mcnemar_test.cpp
+  src/parallel_for.cpp
+  src/policy_summary.cpp
+  src/report.cpp
+  src/svg_plot.cpp
+  src/wilson_interval.cpp
 )
 add_library(eval::eval ALIAS eval)
 target_compile_options(eval PRIVATE -Wall -Wextra -Wpedantic)
 target_include_directories(eval PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(eval PUBLIC assistive_sim::assistive_sim)
+target_link_libraries(eval PUBLIC assistive_sim::assistive_sim Threads::Threads
+  PRIVATE nlohmann_json::nlohmann_json)
 set_target_properties(eval PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 include(GNUInstallDirs)
@@ -44,8 +58,18 @@ if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_executable(test_eval
+    test/test_atomic_file.cpp
+    test/test_bootstrap_interval.cpp
     test/test_dependency_check.cpp
+    test/test_episode_metrics.cpp
+    test/test_episodes_csv.cpp
+    test/test_evaluation.cpp
+    test/test_mcnemar_test.cpp
+    test/test_parallel_for.cpp
+    test/test_report.cpp
+    test/test_svg_plot.cpp
+    test/test_wilson_interval.cpp
   )
-  target_link_libraries(test_eval PRIVATE eval GTest::gtest_main GTest::gmock)
+  target_link_libraries(test_eval PRIVATE eval nlohmann_json::nlohmann_json GTest::gtest_main GTest::gmock)
   gtest_discover_tests(test_eval DISCOVERY_TIMEOUT 60)
 endif()

@@ -10,6 +10,7 @@
   <buildtool_depend>cmake</buildtool_depend>
 
   <depend>assistive_sim</depend>
+  <build_depend>nlohmann-json3-dev</build_depend>
 
   <test_depend>gtest</test_depend>
 

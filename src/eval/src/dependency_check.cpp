@@ -3,5 +3,7 @@
 #include "assistive_sim/dependency_check.hpp"
 
 namespace eval {
-double assistive_sim_link_check() { return assistive_sim::fcl_sphere_distance_check(); }
+double assistive_sim_link_check() {
+  return assistive_sim::fcl_sphere_distance_check();
+}
 }  // namespace eval

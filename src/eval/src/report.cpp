@@ -1,0 +1,159 @@
+#include "eval/report.hpp"
+
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+namespace eval {
+
+TaskResult task_result(const std::string& task, const EvalReport& evaluation,
+                       const std::vector<std::pair<std::string, std::string>>& pairs,
+                       const BootstrapRequest& bootstrap) {
+  TaskResult result;
+  result.task = task;
+  for (std::size_t i = 0; i < evaluation.policy_names.size(); ++i) {
+    result.policies.push_back(
+        summarize(evaluation.policy_names[i], evaluation.episodes[i], bootstrap));
+  }
+  for (const auto& [baseline, candidate] : pairs) {
+    result.comparisons.push_back({baseline, candidate,
+                                  mcnemar_exact(success_flags(evaluation.of(baseline)),
+                                                success_flags(evaluation.of(candidate)))});
+  }
+  return result;
+}
+
+namespace {
+
+std::string format(const char* pattern, double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, pattern, value);
+  return buffer;
+}
+
+std::string percent(double fraction) {
+  return format("%.1f", 100.0 * fraction);
+}
+
+std::string p_value(double p) {
+  return p < 1e-4 ? "< 0.0001" : format("%.4f", p);
+}
+
+}  // namespace
+
+std::string report_markdown(const Report& report) {
+  std::ostringstream md;
+  md << "# " << report.title << "\n\n";
+  for (const TaskResult& task : report.tasks) {
+    md << "## " << task.task << "\n\n| Task |";
+    for (const PolicySummary& policy : task.policies) md << ' ' << policy.name << " success |";
+    md << " 95 % Wilson intervals |";
+    for (const PairedComparison& c : task.comparisons) {
+      md << " McNemar p (" << c.baseline << " vs " << c.candidate << ") |";
+    }
+    if (!task.reference.empty()) md << " Paper |";
+    md << "\n|---|";
+    for (std::size_t i = 0; i < task.policies.size() + 1 + task.comparisons.size(); ++i) {
+      md << "---|";
+    }
+    if (!task.reference.empty()) md << "---|";
+    md << "\n| " << task.task << " |";
+    for (const PolicySummary& policy : task.policies) {
+      md << ' ' << percent(policy.success_rate) << " % (" << policy.successes << "/"
+         << policy.episodes << ") |";
+    }
+    md << ' ';
+    for (std::size_t i = 0; i < task.policies.size(); ++i) {
+      const Interval& interval = task.policies[i].success_interval;
+      md << (i ? "; " : "") << '[' << percent(interval.lower) << ", " << percent(interval.upper)
+         << "] %";
+    }
+    md << " |";
+    for (const PairedComparison& c : task.comparisons) md << ' ' << p_value(c.test.p_value) << " |";
+    if (!task.reference.empty()) md << ' ' << task.reference << " |";
+    md << "\n\n";
+
+    std::set<std::string> counters;
+    for (const PolicySummary& policy : task.policies) {
+      for (const auto& [counter, value] : policy.mean_task_counters) counters.insert(counter);
+    }
+    md << "| Policy | mean return [95 % bootstrap] | mean length | steps to success | "
+          "max force on human (N) | mean force (N) | steps above force limit |";
+    for (const std::string& counter : counters) md << ' ' << counter << " |";
+    md << "\n|---|---|---|---|---|---|---|";
+    for (std::size_t i = 0; i < counters.size(); ++i) md << "---|";
+    md << '\n';
+    for (const PolicySummary& p : task.policies) {
+      md << "| " << p.name << " | " << format("%.2f", p.mean_return) << " ["
+         << format("%.2f", p.return_interval.lower) << ", "
+         << format("%.2f", p.return_interval.upper) << "] | " << format("%.1f", p.mean_length)
+         << " | " << (p.successes ? format("%.1f", p.mean_steps_to_success) : "-") << " | "
+         << format("%.2f", p.mean_max_force_on_human) << " | "
+         << format("%.2f", p.mean_force_on_human) << " | "
+         << format("%.2f", p.mean_steps_force_above_limit) << " |";
+      for (const std::string& counter : counters) {
+        const auto found = p.mean_task_counters.find(counter);
+        md << ' ' << (found == p.mean_task_counters.end() ? "-" : format("%.2f", found->second))
+           << " |";
+      }
+      md << '\n';
+    }
+    md << "\nMcNemar discordant pairs:";
+    for (const PairedComparison& c : task.comparisons) {
+      md << ' ' << c.baseline << " only " << c.test.only_first << ", " << c.candidate << " only "
+         << c.test.only_second << ".";
+    }
+    md << "\n\n";
+  }
+  for (const std::string& note : report.notes) md << "- " << note << '\n';
+  return md.str();
+}
+
+namespace {
+
+nlohmann::json interval_json(const Interval& interval) {
+  return {{"lower", interval.lower}, {"upper", interval.upper}};
+}
+
+}  // namespace
+
+std::string report_json(const Report& report) {
+  nlohmann::json tasks = nlohmann::json::array();
+  for (const TaskResult& task : report.tasks) {
+    nlohmann::json policies = nlohmann::json::array();
+    for (const PolicySummary& p : task.policies) {
+      policies.push_back({{"name", p.name},
+                          {"episodes", p.episodes},
+                          {"successes", p.successes},
+                          {"success_rate", p.success_rate},
+                          {"success_interval_wilson95", interval_json(p.success_interval)},
+                          {"mean_return", p.mean_return},
+                          {"return_interval_bootstrap", interval_json(p.return_interval)},
+                          {"mean_length", p.mean_length},
+                          {"mean_steps_to_success", p.mean_steps_to_success},
+                          {"mean_max_force_on_human", p.mean_max_force_on_human},
+                          {"mean_force_on_human", p.mean_force_on_human},
+                          {"mean_steps_force_above_limit", p.mean_steps_force_above_limit},
+                          {"mean_task_counters", p.mean_task_counters}});
+    }
+    nlohmann::json comparisons = nlohmann::json::array();
+    for (const PairedComparison& c : task.comparisons) {
+      comparisons.push_back({{"baseline", c.baseline},
+                             {"candidate", c.candidate},
+                             {"test", "exact McNemar"},
+                             {"baseline_only_successes", c.test.only_first},
+                             {"candidate_only_successes", c.test.only_second},
+                             {"p_value", c.test.p_value}});
+    }
+    tasks.push_back({{"task", task.task},
+                     {"policies", policies},
+                     {"comparisons", comparisons},
+                     {"reference", task.reference}});
+  }
+  return nlohmann::json{{"title", report.title}, {"tasks", tasks}, {"notes", report.notes}}.dump(
+             2) +
+         "\n";
+}
+
+}  // namespace eval
