@@ -9,16 +9,33 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 find_package(nn_core CONFIG REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 add_library(ppo
+  src/bundled_envs.cpp
+  src/config.cpp
   src/dependency_check.cpp
+  src/env.cpp
+  src/episode_recorder.cpp
+  src/gae.cpp
+  src/observation_normalizer.cpp
+  src/pendulum.cpp
+  src/point_reach.cpp
+  src/random.cpp
+  src/reward_scaler.cpp
+  src/rollout_buffer.cpp
+  src/running_mean_std.cpp
+  src/thread_pool.cpp
+  src/training_log.cpp
+  src/vector_env.cpp
 )
 add_library(ppo::ppo ALIAS ppo)
 target_compile_options(ppo PRIVATE -Wall -Wextra -Wpedantic)
 target_include_directories(ppo PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(ppo PUBLIC nn_core::nn_core)
+find_package(Threads REQUIRED)
+target_link_libraries(ppo PUBLIC nn_core::nn_core Threads::Threads PRIVATE yaml-cpp)
 set_target_properties(ppo PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 include(GNUInstallDirs)
@@ -44,8 +61,18 @@ if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_executable(test_ppo
+    test/test_config.cpp
     test/test_dependency_check.cpp
+    test/test_gae.cpp
+    test/test_normalizers.cpp
+    test/test_pendulum.cpp
+    test/test_point_reach.cpp
+    test/test_random.cpp
+    test/test_thread_pool.cpp
+    test/test_training_log.cpp
+    test/test_vector_env.cpp
   )
+  target_compile_options(test_ppo PRIVATE -Wall -Wextra -Wpedantic)
   target_link_libraries(test_ppo PRIVATE ppo GTest::gtest_main GTest::gmock)
   gtest_discover_tests(test_ppo DISCOVERY_TIMEOUT 60)
 endif()

@@ -10,6 +10,8 @@
   <buildtool_depend>cmake</buildtool_depend>
 
   <depend>nn_core</depend>
+  <depend>yaml-cpp</depend>
+  <build_depend>cli11</build_depend>
 
   <test_depend>gtest</test_depend>
 

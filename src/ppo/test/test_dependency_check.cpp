@@ -2,4 +2,6 @@
 
 #include "ppo/dependency_check.hpp"
 
-TEST(DependencyCheck, NnCoreIsLinked) { EXPECT_FLOAT_EQ(ppo::nn_core_link_check(), 91.0f); }
+TEST(DependencyCheck, NnCoreIsLinked) {
+  EXPECT_FLOAT_EQ(ppo::nn_core_link_check(), 91.0f);
+}

@@ -1,0 +1,34 @@
+#pragma once
+// Writes each UpdateStats as a CSV row and a JSONL object, and a progress line for people.
+#include <fstream>
+#include <ostream>
+#include <string>
+
+#include "ppo/update_stats.hpp"
+
+namespace ppo {
+
+class TrainingLog {
+ public:
+  /// Opens (truncating) the files; an empty path skips that format. Throws
+  /// std::invalid_argument naming the path if a file cannot be opened.
+  TrainingLog(const std::string& csv_path, const std::string& jsonl_path);
+  /// Opens the files for appending (a resumed run); the CSV header is written only to a new file.
+  static TrainingLog append(const std::string& csv_path, const std::string& jsonl_path);
+
+  void write(const UpdateStats& stats);
+
+ private:
+  TrainingLog(const std::string& csv_path, const std::string& jsonl_path, bool append);
+
+  std::ofstream csv_;
+  std::ofstream jsonl_;
+};
+
+/// One line: "iter 12/75 | steps 49152 | return -612.3 | len 200 | success - | kl 0.0123 | 81k sps"
+std::string progress_line(const UpdateStats& stats, std::int64_t num_iterations);
+
+/// The stats as one JSON object (no trailing newline); NaN becomes null.
+std::string to_json(const UpdateStats& stats);
+
+}  // namespace ppo
