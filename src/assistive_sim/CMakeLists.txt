@@ -11,19 +11,27 @@ endif()
 find_package(Bullet REQUIRED)
 find_package(fcl REQUIRED)
 find_package(assimp REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 NO_MODULE REQUIRED)
 find_package(jaco_model CONFIG REQUIRED)
 find_package(human_model CONFIG REQUIRED)
 
 add_library(assistive_sim
-  src/dependency_check.cpp
+  src/body_description.cpp
+  src/bullet_shapes.cpp
+  src/bullet_world.cpp
+  src/collision_queries.cpp
+  src/fcl_body.cpp
+  src/multibody_instance.cpp
+  src/static_body.cpp
 )
 add_library(assistive_sim::assistive_sim ALIAS assistive_sim)
 target_compile_options(assistive_sim PRIVATE -Wall -Wextra -Wpedantic)
 target_include_directories(assistive_sim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(assistive_sim PUBLIC ${BULLET_LIBRARIES} fcl assimp::assimp Eigen3::Eigen jaco_model::jaco_model human_model::human_model)
+target_link_libraries(assistive_sim PUBLIC ${BULLET_LIBRARIES} fcl assimp::assimp urdfdom::urdfdom_model Eigen3::Eigen Threads::Threads jaco_model::jaco_model human_model::human_model)
 target_include_directories(assistive_sim SYSTEM PUBLIC ${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR})
 set_target_properties(assistive_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
@@ -50,7 +58,8 @@ if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_executable(test_assistive_sim
-    test/test_dependency_check.cpp
+    test/test_body_description.cpp
+    test/test_multibody_instance.cpp
   )
   target_link_libraries(test_assistive_sim PRIVATE assistive_sim GTest::gtest_main GTest::gmock)
   gtest_discover_tests(test_assistive_sim DISCOVERY_TIMEOUT 60)

@@ -12,6 +12,7 @@
   <depend>bullet</depend>
   <depend>libfcl-dev</depend>
   <depend>assimp</depend>
+  <depend>urdfdom</depend>
   <depend>eigen</depend>
   <depend>jaco_model</depend>
   <depend>human_model</depend>

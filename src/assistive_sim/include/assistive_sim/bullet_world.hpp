@@ -1,0 +1,79 @@
+#pragma once
+// The Bullet world of one env: a btMultiBodyDynamicsWorld with PyBullet's solver settings,
+// world gravity zero and per-body gravity applied explicitly, and contact-force queries by
+// entity (the owner id every collider carries in its user index).
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <btBulletDynamicsCommon.h>
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <vector>
+
+#include "assistive_sim/body_description.hpp"
+
+namespace assistive_sim {
+
+struct WorldConfig {
+  double time_step = 0.02;           // s per physics step (Assistive Gym setTimeStep)
+  int solver_iterations = 50;        // PyBullet default, kept by Feeding
+  double contact_erp = 0.08;         // PyBullet contact ERP2
+  double friction_erp = 0.2;         // PyBullet friction ERP
+  double linear_slop = 1e-5;         // PyBullet linearSlop
+  double warm_start = 0.1;           // PyBullet warm-starting factor
+  double residual_threshold = 1e-7;  // PyBullet least-squares residual threshold
+};
+
+/// Tags of colliders: `entity` names the owning body (task-defined ids), `link` its link index.
+struct ColliderTag {
+  int entity = -1;
+  int link = -1;
+};
+
+class World {
+ public:
+  explicit World(const WorldConfig& config);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  btMultiBodyDynamicsWorld& dynamics() { return *dynamics_; }
+  const WorldConfig& config() const { return config_; }
+
+  /// Registers a multibody to receive m * g on every link and base before each step.
+  void set_gravity(btMultiBody* body, const Eigen::Vector3d& gravity);
+
+  /// Advances one time step: per-body gravity, then Bullet's solver.
+  void step();
+
+  /// Sum over contact points (after the last step) of the normal force, N, between colliders of
+  /// entity `a` and colliders of entity `b`.
+  double normal_force_between(int entity_a, int entity_b) const;
+
+  static void tag(btCollisionObject& object, ColliderTag tag);
+  static ColliderTag tag_of(const btCollisionObject& object);
+
+ private:
+  WorldConfig config_;
+  std::unique_ptr<btDefaultCollisionConfiguration> collision_config_;
+  std::unique_ptr<btCollisionDispatcher> dispatcher_;
+  std::unique_ptr<btDbvtBroadphase> broadphase_;
+  std::unique_ptr<btMultiBodyConstraintSolver> solver_;
+  std::unique_ptr<btMultiBodyDynamicsWorld> dynamics_;
+  struct GravityOverride {
+    btMultiBody* body;
+    btVector3 gravity;
+  };
+  std::vector<GravityOverride> gravity_overrides_;
+};
+
+btTransform to_bullet(const Eigen::Isometry3d& pose);
+Eigen::Isometry3d from_bullet(const btTransform& pose);
+inline btVector3 to_bullet(const Eigen::Vector3d& v) {
+  return btVector3(v.x(), v.y(), v.z());
+}
+inline Eigen::Vector3d from_bullet(const btVector3& v) {
+  return Eigen::Vector3d(v.x(), v.y(), v.z());
+}
+
+}  // namespace assistive_sim

@@ -1,0 +1,100 @@
+#include "assistive_sim/bullet_world.hpp"
+
+namespace assistive_sim {
+
+btTransform to_bullet(const Eigen::Isometry3d& pose) {
+  const Eigen::Quaterniond q(pose.linear());
+  return btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()),
+                     to_bullet(Eigen::Vector3d(pose.translation())));
+}
+
+Eigen::Isometry3d from_bullet(const btTransform& pose) {
+  const btQuaternion q = pose.getRotation();
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).normalized().toRotationMatrix();
+  out.translation() = from_bullet(pose.getOrigin());
+  return out;
+}
+
+World::World(const WorldConfig& config)
+    : config_(config),
+      collision_config_(std::make_unique<btDefaultCollisionConfiguration>()),
+      dispatcher_(std::make_unique<btCollisionDispatcher>(collision_config_.get())),
+      broadphase_(std::make_unique<btDbvtBroadphase>()),
+      solver_(std::make_unique<btMultiBodyConstraintSolver>()),
+      dynamics_(std::make_unique<btMultiBodyDynamicsWorld>(
+          dispatcher_.get(), broadphase_.get(), solver_.get(), collision_config_.get())) {
+  dynamics_->setGravity(btVector3(0, 0, 0));
+  btContactSolverInfo& info = dynamics_->getSolverInfo();
+  info.m_numIterations = config.solver_iterations;
+  info.m_erp2 = static_cast<btScalar>(config.contact_erp);
+  info.m_frictionERP = static_cast<btScalar>(config.friction_erp);
+  info.m_linearSlop = static_cast<btScalar>(config.linear_slop);
+  info.m_warmstartingFactor = static_cast<btScalar>(config.warm_start);
+  info.m_leastSquaresResidualThreshold = static_cast<btScalar>(config.residual_threshold);
+  // Determinism across runs and thread counts: no randomised constraint order.
+  info.m_solverMode &= ~SOLVER_RANDMIZE_ORDER;
+}
+
+World::~World() {
+  for (int i = dynamics_->getNumConstraints() - 1; i >= 0; --i) {
+    dynamics_->removeConstraint(dynamics_->getConstraint(i));
+  }
+  for (int i = dynamics_->getNumMultiBodyConstraints() - 1; i >= 0; --i) {
+    dynamics_->removeMultiBodyConstraint(dynamics_->getMultiBodyConstraint(i));
+  }
+  for (int i = dynamics_->getNumMultibodies() - 1; i >= 0; --i) {
+    dynamics_->removeMultiBody(dynamics_->getMultiBody(i));
+  }
+  for (int i = dynamics_->getNumCollisionObjects() - 1; i >= 0; --i) {
+    dynamics_->removeCollisionObject(dynamics_->getCollisionObjectArray()[i]);
+  }
+}
+
+void World::set_gravity(btMultiBody* body, const Eigen::Vector3d& gravity) {
+  for (auto& entry : gravity_overrides_) {
+    if (entry.body == body) {
+      entry.gravity = to_bullet(gravity);
+      return;
+    }
+  }
+  gravity_overrides_.push_back({body, to_bullet(gravity)});
+}
+
+void World::step() {
+  for (const auto& entry : gravity_overrides_) {
+    if (entry.gravity.isZero()) continue;
+    entry.body->addBaseForce(entry.body->getBaseMass() * entry.gravity);
+    for (int i = 0; i < entry.body->getNumLinks(); ++i) {
+      entry.body->addLinkForce(i, entry.body->getLinkMass(i) * entry.gravity);
+    }
+  }
+  const btScalar dt = static_cast<btScalar>(config_.time_step);
+  dynamics_->stepSimulation(dt, 0, dt);
+}
+
+double World::normal_force_between(int entity_a, int entity_b) const {
+  double force = 0.0;
+  const int n = dispatcher_->getNumManifolds();
+  for (int m = 0; m < n; ++m) {
+    const btPersistentManifold* manifold = dispatcher_->getInternalManifoldPointer()[m];
+    const int e0 = tag_of(*manifold->getBody0()).entity;
+    const int e1 = tag_of(*manifold->getBody1()).entity;
+    if (!((e0 == entity_a && e1 == entity_b) || (e0 == entity_b && e1 == entity_a))) continue;
+    for (int c = 0; c < manifold->getNumContacts(); ++c) {
+      force += manifold->getContactPoint(c).getAppliedImpulse();
+    }
+  }
+  return force / config_.time_step;
+}
+
+void World::tag(btCollisionObject& object, ColliderTag tag) {
+  object.setUserIndex(tag.entity);
+  object.setUserIndex2(tag.link);
+}
+
+ColliderTag World::tag_of(const btCollisionObject& object) {
+  return ColliderTag{object.getUserIndex(), object.getUserIndex2()};
+}
+
+}  // namespace assistive_sim
