@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(ddpm_policy VERSION 0.1.0 LANGUAGES CXX)
+project(ddpm_policy VERSION 0.1.0 LANGUAGES C CXX)  # C: FindHDF5 probes the C compiler
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -9,16 +9,26 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 find_package(nn_core CONFIG REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
 
 add_library(ddpm_policy
+  src/config.cpp
   src/dependency_check.cpp
+  src/executor.cpp
+  src/hdf5_trajectories.cpp
+  src/noise_schedule.cpp
+  src/normalizer.cpp
+  src/random.cpp
+  src/sampler.cpp
+  src/trajectory.cpp
+  src/window_dataset.cpp
 )
 add_library(ddpm_policy::ddpm_policy ALIAS ddpm_policy)
 target_compile_options(ddpm_policy PRIVATE -Wall -Wextra -Wpedantic)
 target_include_directories(ddpm_policy PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(ddpm_policy PUBLIC nn_core::nn_core)
+target_link_libraries(ddpm_policy PUBLIC nn_core::nn_core PRIVATE hdf5::hdf5)
 set_target_properties(ddpm_policy PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 include(GNUInstallDirs)
@@ -44,8 +54,16 @@ if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_executable(test_ddpm_policy
+    test/test_config.cpp
     test/test_dependency_check.cpp
+    test/test_executor.cpp
+    test/test_hdf5_trajectories.cpp
+    test/test_noise_schedule.cpp
+    test/test_normalizer.cpp
+    test/test_sampler.cpp
+    test/test_window_dataset.cpp
   )
-  target_link_libraries(test_ddpm_policy PRIVATE ddpm_policy GTest::gtest_main GTest::gmock)
+  target_link_libraries(test_ddpm_policy PRIVATE ddpm_policy hdf5::hdf5 GTest::gtest_main
+    GTest::gmock)
   gtest_discover_tests(test_ddpm_policy DISCOVERY_TIMEOUT 60)
 endif()

@@ -10,6 +10,9 @@
   <buildtool_depend>cmake</buildtool_depend>
 
   <depend>nn_core</depend>
+  <depend>libhdf5-dev</depend>
+
+  <build_depend>libcli11-dev</build_depend>
 
   <test_depend>gtest</test_depend>
 

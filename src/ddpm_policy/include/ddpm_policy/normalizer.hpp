@@ -1,0 +1,42 @@
+#pragma once
+// Per-feature min-max normalisation to [-1, 1] (Diffusion Policy LinearNormalizer, mode "limits").
+#include <string>
+
+#include "ddpm_policy/matrix.hpp"
+
+namespace ddpm_policy {
+
+class MinMaxNormalizer {
+ public:
+  MinMaxNormalizer() = default;
+  /// Fits on samples in rows: scale = 2 / (max - min), offset = -1 - scale * min per column;
+  /// a column whose range is below 1e-4 gets scale 1 and offset -min (it maps to 0).
+  static MinMaxNormalizer fit(const RowMatrix& samples);
+  /// From saved parameters; `name` labels errors. Throws if the sizes differ, a scale is zero or
+  /// a value is not finite.
+  static MinMaxNormalizer from_parameters(const Eigen::RowVectorXf& scale,
+                                          const Eigen::RowVectorXf& offset,
+                                          const std::string& name);
+
+  int dim() const { return static_cast<int>(scale_.size()); }
+  const Eigen::RowVectorXf& scale() const { return scale_; }
+  const Eigen::RowVectorXf& offset() const { return offset_; }
+
+  /// x * scale + offset, row by row; x is (N, dim).
+  RowMatrix normalize(const RowMatrix& x) const;
+  /// (x - offset) / scale, row by row; x is (N, dim).
+  RowMatrix unnormalize(const RowMatrix& x) const;
+
+ private:
+  void require_columns(const RowMatrix& x, const char* what) const;
+  Eigen::RowVectorXf scale_;
+  Eigen::RowVectorXf offset_;
+};
+
+/// The two normalisers a policy carries: observations and actions are fitted separately.
+struct PolicyNormalizer {
+  MinMaxNormalizer obs;
+  MinMaxNormalizer action;
+};
+
+}  // namespace ddpm_policy

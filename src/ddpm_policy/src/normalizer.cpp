@@ -1,0 +1,79 @@
+#include "ddpm_policy/normalizer.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace ddpm_policy {
+
+MinMaxNormalizer MinMaxNormalizer::fit(const RowMatrix& samples) {
+  if (samples.rows() == 0 || samples.cols() == 0) {
+    throw std::invalid_argument(
+        "MinMaxNormalizer::fit: need at least one sample of at least one "
+        "feature (got (" +
+        std::to_string(samples.rows()) + ", " + std::to_string(samples.cols()) + "))");
+  }
+  if (!samples.allFinite()) {
+    throw std::invalid_argument("MinMaxNormalizer::fit: samples contain NaN or infinity");
+  }
+  constexpr float kMinRange = 1e-4f;  // Diffusion Policy range_eps
+  // Scalar extrema: GCC 12 warns falsely inside Eigen's AVX-512 min/max packets.
+  Eigen::RowVectorXf low = samples.row(0);
+  Eigen::RowVectorXf high = samples.row(0);
+  for (Eigen::Index i = 1; i < samples.rows(); ++i) {
+    for (Eigen::Index j = 0; j < samples.cols(); ++j) {
+      low[j] = std::min(low[j], samples(i, j));
+      high[j] = std::max(high[j], samples(i, j));
+    }
+  }
+  MinMaxNormalizer normalizer;
+  normalizer.scale_.resize(samples.cols());
+  normalizer.offset_.resize(samples.cols());
+  for (Eigen::Index j = 0; j < samples.cols(); ++j) {
+    const float range = high[j] - low[j];
+    if (range < kMinRange) {
+      normalizer.scale_[j] = 1.0f;
+      normalizer.offset_[j] = -low[j];
+    } else {
+      normalizer.scale_[j] = 2.0f / range;
+      normalizer.offset_[j] = -1.0f - normalizer.scale_[j] * low[j];
+    }
+  }
+  return normalizer;
+}
+
+MinMaxNormalizer MinMaxNormalizer::from_parameters(const Eigen::RowVectorXf& scale,
+                                                   const Eigen::RowVectorXf& offset,
+                                                   const std::string& name) {
+  if (scale.size() == 0 || scale.size() != offset.size()) {
+    throw std::invalid_argument(name + ": scale has " + std::to_string(scale.size()) +
+                                " entries and offset " + std::to_string(offset.size()) +
+                                "; expected the same positive count");
+  }
+  if (!scale.allFinite() || !offset.allFinite() || (scale.array() == 0.0f).any()) {
+    throw std::invalid_argument(name + ": scale and offset must be finite and scale nonzero");
+  }
+  MinMaxNormalizer normalizer;
+  normalizer.scale_ = scale;
+  normalizer.offset_ = offset;
+  return normalizer;
+}
+
+void MinMaxNormalizer::require_columns(const RowMatrix& x, const char* what) const {
+  if (x.cols() != scale_.size()) {
+    throw std::invalid_argument(std::string("MinMaxNormalizer::") + what + ": expected " +
+                                std::to_string(scale_.size()) + " features per row, got " +
+                                std::to_string(x.cols()));
+  }
+}
+
+RowMatrix MinMaxNormalizer::normalize(const RowMatrix& x) const {
+  require_columns(x, "normalize");
+  return (x.array().rowwise() * scale_.array()).rowwise() + offset_.array();
+}
+
+RowMatrix MinMaxNormalizer::unnormalize(const RowMatrix& x) const {
+  require_columns(x, "unnormalize");
+  return (x.array().rowwise() - offset_.array()).rowwise() / scale_.array();
+}
+
+}  // namespace ddpm_policy
