@@ -12,7 +12,17 @@ find_package(urdfdom REQUIRED)
 find_package(Eigen3 3.3 NO_MODULE REQUIRED)
 
 add_library(human_model
-  src/dependency_check.cpp
+  src/bathing_targets.cpp
+  src/body.cpp
+  src/body_params.cpp
+  src/export_files.cpp
+  src/impairment.cpp
+  src/joint_limits.cpp
+  src/kinematics.cpp
+  src/pose.cpp
+  src/self_collision.cpp
+  src/shape_inertia.cpp
+  src/urdf_export.cpp
 )
 add_library(human_model::human_model ALIAS human_model)
 target_compile_options(human_model PRIVATE -Wall -Wextra -Wpedantic)
@@ -22,8 +32,14 @@ target_include_directories(human_model PUBLIC
 target_link_libraries(human_model PUBLIC urdfdom::urdfdom_model Eigen3::Eigen)
 set_target_properties(human_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+find_package(CLI11 CONFIG REQUIRED)
+add_executable(human_model_export apps/human_model_export.cpp)
+target_compile_options(human_model_export PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(human_model_export PRIVATE human_model CLI11::CLI11)
+
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+install(TARGETS human_model_export RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS human_model EXPORT human_modelTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -45,8 +61,22 @@ if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_executable(test_human_model
-    test/test_dependency_check.cpp
+    test/test_bathing_targets.cpp
+    test/test_body.cpp
+    test/test_body_params.cpp
+    test/test_export_files.cpp
+    test/test_impairment.cpp
+    test/test_joint_limits.cpp
+    test/test_kinematics.cpp
+    test/test_pose.cpp
+    test/test_self_collision.cpp
+    test/test_shape_inertia.cpp
+    test/test_urdf_export.cpp
   )
-  target_link_libraries(test_human_model PRIVATE human_model GTest::gtest_main GTest::gmock)
+  target_compile_options(test_human_model PRIVATE -Wall -Wextra -Wpedantic)
+  target_link_libraries(test_human_model PRIVATE human_model urdfdom::urdfdom_model
+    GTest::gtest_main GTest::gmock)
+  target_compile_definitions(test_human_model PRIVATE
+    HUMAN_MODEL_EXPORT_EXE="$<TARGET_FILE:human_model_export>")
   gtest_discover_tests(test_human_model DISCOVERY_TIMEOUT 60)
 endif()

@@ -11,6 +11,7 @@
 
   <depend>urdfdom</depend>
   <depend>eigen</depend>
+  <build_depend>libcli11-dev</build_depend>
 
   <test_depend>gtest</test_depend>
 
