@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(distill_pipeline VERSION 0.1.0 LANGUAGES CXX)
+project(distill_pipeline VERSION 0.1.0 LANGUAGES C CXX)  # C: FindHDF5 probes the C compiler
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -13,16 +13,27 @@ find_package(ppo CONFIG REQUIRED)
 find_package(ddpm_policy CONFIG REQUIRED)
 find_package(assistive_sim CONFIG REQUIRED)
 find_package(eval CONFIG REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
 
 add_library(distill_pipeline
-  src/dependency_check.cpp
+  src/pipeline_config.cpp
+  src/run_directory.cpp
+  src/sha256.cpp
+  src/trajectory_dataset.cpp
+  src/yaml_fields.cpp
 )
 add_library(distill_pipeline::distill_pipeline ALIAS distill_pipeline)
 target_compile_options(distill_pipeline PRIVATE -Wall -Wextra -Wpedantic)
 target_include_directories(distill_pipeline PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(distill_pipeline PUBLIC nn_core::nn_core ppo::ppo ddpm_policy::ddpm_policy assistive_sim::assistive_sim eval::eval)
+target_link_libraries(distill_pipeline
+  PUBLIC nn_core::nn_core ppo::ppo ddpm_policy::ddpm_policy assistive_sim::assistive_sim eval::eval
+         yaml-cpp
+  PRIVATE hdf5::hdf5 nlohmann_json::nlohmann_json)
 set_target_properties(distill_pipeline PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 include(GNUInstallDirs)
@@ -48,8 +59,14 @@ if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_executable(test_distill_pipeline
-    test/test_dependency_check.cpp
+    test/test_pipeline_config.cpp
+    test/test_run_directory.cpp
+    test/test_sha256.cpp
+    test/test_trajectory_dataset.cpp
   )
-  target_link_libraries(test_distill_pipeline PRIVATE distill_pipeline GTest::gtest_main GTest::gmock)
+  target_compile_definitions(test_distill_pipeline PRIVATE
+    DISTILL_PIPELINE_SOURCE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
+  target_link_libraries(test_distill_pipeline PRIVATE distill_pipeline nlohmann_json::nlohmann_json
+    GTest::gtest_main GTest::gmock)
   gtest_discover_tests(test_distill_pipeline DISCOVERY_TIMEOUT 60)
 endif()

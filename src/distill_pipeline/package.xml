@@ -14,6 +14,10 @@
   <depend>ddpm_policy</depend>
   <depend>assistive_sim</depend>
   <depend>eval</depend>
+  <depend>libhdf5-dev</depend>
+  <depend>yaml-cpp</depend>
+  <build_depend>nlohmann-json3-dev</build_depend>
+  <build_depend>libcli11-dev</build_depend>
 
   <test_depend>gtest</test_depend>
 

@@ -15,7 +15,6 @@ find_package(Threads REQUIRED)
 add_library(eval
   src/atomic_file.cpp
   src/bootstrap_interval.cpp
-  src/dependency_check.cpp
   src/episode_metrics.cpp
   src/episodes_csv.cpp
   src/evaluation.cpp
@@ -60,7 +59,6 @@ if(BUILD_TESTING)
   add_executable(test_eval
     test/test_atomic_file.cpp
     test/test_bootstrap_interval.cpp
-    test/test_dependency_check.cpp
     test/test_episode_metrics.cpp
     test/test_episodes_csv.cpp
     test/test_evaluation.cpp

@@ -1,0 +1,121 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "distill_pipeline/pipeline_config.hpp"
+
+namespace {
+
+const std::filesystem::path kConfigDir = DISTILL_PIPELINE_SOURCE_CONFIG_DIR;
+
+std::string read(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+// A copy of the Feeding tiny preset with `pattern` replaced by `replacement`.
+std::filesystem::path edited_preset(const std::string& pattern, const std::string& replacement) {
+  const std::string text = std::regex_replace(read(kConfigDir / "feeding" / "tiny.yaml"),
+                                              std::regex(pattern), replacement);
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("dp_config_" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(path) << text;
+  return path;
+}
+
+testing::Matcher<std::function<void()>> fails_with(const std::string& message) {
+  return testing::ThrowsMessage<std::invalid_argument>(testing::HasSubstr(message));
+}
+
+TEST(PipelineConfig, EveryShippedPresetLoadsAndRoundTripsThroughItsCanonicalYaml) {
+  for (const std::string& task : distill_pipeline::known_tasks()) {
+    for (const std::string& preset : distill_pipeline::known_presets()) {
+      const auto path = distill_pipeline::preset_path(kConfigDir, task, preset);
+      const distill_pipeline::PipelineConfig config = distill_pipeline::load_pipeline_config(path);
+      EXPECT_EQ(config.task, task);
+      EXPECT_EQ(config.preset, preset);
+      EXPECT_EQ(config.ppo.seed, config.seed);
+      EXPECT_EQ(config.ddpm.seed, config.seed + 1);
+      const std::string canonical = distill_pipeline::to_yaml(config);
+      const auto copy = std::filesystem::temp_directory_path() /
+                        ("dp_canonical_" + std::to_string(::getpid()) + ".yaml");
+      std::ofstream(copy) << canonical;
+      EXPECT_EQ(distill_pipeline::to_yaml(distill_pipeline::load_pipeline_config(copy)), canonical)
+          << path;
+      std::filesystem::remove(copy);
+    }
+  }
+}
+
+TEST(PipelineConfig, PaperPresetsCarryThePapersBudgets) {
+  const auto load = [](const std::string& task) {
+    return distill_pipeline::load_pipeline_config(
+        distill_pipeline::preset_path(kConfigDir, task, "paper"));
+  };
+  EXPECT_EQ(load("feeding").ppo.total_timesteps, 400000);
+  EXPECT_EQ(load("drinking").ppo.total_timesteps, 1000000);
+  EXPECT_EQ(load("arm_manipulation").ppo.total_timesteps, 1000000);
+  EXPECT_EQ(load("bed_bathing").ppo.total_timesteps, 2000000);
+  for (const std::string& task : distill_pipeline::known_tasks()) {
+    EXPECT_EQ(load(task).collect.target_successes, 1000);
+    EXPECT_GE(load(task).eval.episodes, 200);
+    EXPECT_TRUE(load(task).env.terminate_on_success);
+  }
+}
+
+TEST(PipelineConfig, SetSeedMovesEveryDerivedSeed) {
+  distill_pipeline::PipelineConfig config;
+  distill_pipeline::set_seed(config, 17);
+  EXPECT_EQ(config.seed, 17u);
+  EXPECT_EQ(config.ppo.seed, 17u);
+  EXPECT_EQ(config.ddpm.seed, 18u);
+}
+
+TEST(PipelineConfig, RejectsUnknownTasksAndPresets) {
+  EXPECT_THAT([] { distill_pipeline::preset_path(kConfigDir, "cooking", "quick"); },
+              fails_with("unknown task 'cooking' (expected one of: feeding, drinking"));
+  EXPECT_THAT([] { distill_pipeline::preset_path(kConfigDir, "feeding", "huge"); },
+              fails_with("unknown preset 'huge' (expected one of: quick, paper, tiny)"));
+}
+
+TEST(PipelineConfig, NamesTheFileAndFieldOfEveryBadValue) {
+  const auto name = [](const std::filesystem::path& p) { return "config " + p.string() + ": "; };
+  auto path = edited_preset("episodes: 6", "episodes: -5");
+  EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
+              fails_with(name(path) + "eval.episodes must be in [1, 2147483647] (got -5)"));
+  path = edited_preset("  target_successes: 4", "  target_successes: many");
+  EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
+              fails_with(name(path) + "collect.target_successes must be an integer (got 'many')"));
+  path = edited_preset("  max_episodes: 8 .*\n", "");
+  EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
+              fails_with(name(path) + "collect.max_episodes is missing"));
+  path = edited_preset("  n_emb: 32", "  n_emb: 32\n  n_embd: 32");
+  EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
+              fails_with(name(path) + "ddpm.n_embd is not a known field"));
+  path = edited_preset("sampler: ddim", "sampler: euler");
+  EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
+              fails_with(name(path) + "ddpm.sampler must be ddpm or ddim (got 'euler')"));
+  path = edited_preset("  total_timesteps: 1600", "  total_timesteps: 1600\n  seed: 3");
+  EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
+              fails_with(name(path) + "ppo.seed must not be set"));
+  path = edited_preset("  clip_coef: 0.2", "  clip_coef: [1, 2]");
+  EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
+              fails_with(name(path) + "ppo.clip_coef"));
+  path = edited_preset("task: feeding", "task: cooking");
+  EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
+              fails_with(name(path) + "task must be one of"));
+  path = edited_preset("ddpm:", "ddpm: [");
+  EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
+              fails_with(name(path) + "not valid YAML"));
+  std::filesystem::remove(path);
+  EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
+              fails_with(name(path) + "cannot open the file"));
+}
+
+}  // namespace
