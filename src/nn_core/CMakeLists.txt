@@ -9,16 +9,42 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 find_package(Eigen3 3.3 NO_MODULE REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 add_library(nn_core
+  src/activations.cpp
+  src/adam.cpp
+  src/arithmetic.cpp
+  src/autograd.cpp
+  src/clip_grad.cpp
   src/dependency_check.cpp
+  src/elementwise.cpp
+  src/gemm_config.cpp
+  src/generator.cpp
+  src/init.cpp
+  src/linear.cpp
+  src/matmul.cpp
+  src/module.cpp
+  src/optimizer.cpp
+  src/reduction.cpp
+  src/safetensors.cpp
+  src/sequential.cpp
+  src/sgd.cpp
+  src/shape.cpp
+  src/shape_ops.cpp
+  src/tensor.cpp
 )
 add_library(nn_core::nn_core ALIAS nn_core)
 target_compile_options(nn_core PRIVATE -Wall -Wextra -Wpedantic)
+# GCC 12 reports -W(maybe-)uninitialized inside its own AVX-512 intrinsics (_mm512_undefined_ps,
+# GCC bug 105593, fixed in 13) wherever Eigen's vectorised exp/erf/rsqrt are inlined.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(nn_core PRIVATE -Wno-uninitialized -Wno-maybe-uninitialized)
+endif()
 target_include_directories(nn_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(nn_core PUBLIC Eigen3::Eigen)
+target_link_libraries(nn_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
 set_target_properties(nn_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 include(GNUInstallDirs)
@@ -44,8 +70,26 @@ if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_executable(test_nn_core
+    test/gradcheck.cpp
+    test/test_arithmetic.cpp
+    test/test_autograd.cpp
+    test/test_clip_grad.cpp
     test/test_dependency_check.cpp
+    test/test_elementwise.cpp
+    test/test_generator.cpp
+    test/test_init.cpp
+    test/test_learning.cpp
+    test/test_matmul.cpp
+    test/test_module.cpp
+    test/test_optimizer.cpp
+    test/test_reduction.cpp
+    test/test_safetensors.cpp
+    test/test_shape.cpp
+    test/test_shape_ops.cpp
   )
+  target_compile_options(test_nn_core PRIVATE -Wall -Wextra -Wpedantic)
+  target_compile_definitions(test_nn_core PRIVATE
+    NN_CORE_TEST_PYTHON="/usr/bin/python3")
   target_link_libraries(test_nn_core PRIVATE nn_core GTest::gtest_main GTest::gmock)
   gtest_discover_tests(test_nn_core DISCOVERY_TIMEOUT 60)
 endif()

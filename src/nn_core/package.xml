@@ -10,6 +10,7 @@
   <buildtool_depend>cmake</buildtool_depend>
 
   <depend>eigen</depend>
+  <build_depend>nlohmann-json-dev</build_depend>
 
   <test_depend>gtest</test_depend>
 

@@ -1,0 +1,30 @@
+#pragma once
+// The one source of randomness in nn_core: an explicitly seeded, platform-independent generator.
+
+#include <cstdint>
+
+namespace nn_core {
+
+/// xoshiro256** seeded through splitmix64. Its uniform and normal draws are computed here, not by
+/// <random> distributions, so a seed gives the same numbers with every standard library.
+class Generator {
+ public:
+  explicit Generator(uint64_t seed);
+
+  uint64_t next_u64();
+  /// Uniform in [0, 1) with 24 random bits.
+  float uniform();
+  /// Uniform in [0, 1) with 53 random bits.
+  double uniform_double();
+  /// Standard normal by the Box-Muller transform (the second draw of each pair is cached).
+  float normal();
+  /// Uniform integer in [0, bound); bound must be > 0.
+  uint64_t below(uint64_t bound);
+
+ private:
+  uint64_t state_[4];
+  bool has_spare_normal_ = false;
+  float spare_normal_ = 0.0f;
+};
+
+}  // namespace nn_core

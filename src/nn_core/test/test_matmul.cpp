@@ -1,0 +1,81 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "gradcheck.hpp"
+#include "nn_core/nn_core.hpp"
+
+using nn_core::Generator;
+using nn_core::Shape;
+using nn_core::Tensor;
+using nn_core::testing::gradcheck;
+using nn_core::testing::random_input;
+
+TEST(Matmul, MultipliesHandComputedMatrices) {
+  const Tensor a = Tensor::from_vector(Shape{2, 3}, {1, 2, 3, 4, 5, 6});
+  const Tensor b = Tensor::from_vector(Shape{3, 2}, {7, 8, 9, 10, 11, 12});
+  EXPECT_EQ(nn_core::matmul(a, b).to_vector(), (std::vector<float>{58, 64, 139, 154}));
+}
+
+TEST(Matmul, GradientsMatchFiniteDifferencesFor2dFoldedAndBatchedShapes) {
+  Generator g(21);
+  EXPECT_TRUE(gradcheck([](const auto& in) { return nn_core::matmul(in[0], in[1]); },
+                        {random_input(Shape{3, 5}, g), random_input(Shape{5, 4}, g)}));
+  EXPECT_TRUE(gradcheck([](const auto& in) { return nn_core::matmul(in[0], in[1]); },
+                        {random_input(Shape{2, 3, 5}, g), random_input(Shape{5, 2}, g)}));
+  EXPECT_TRUE(gradcheck([](const auto& in) { return nn_core::matmul(in[0], in[1]); },
+                        {random_input(Shape{2, 2, 3, 4}, g), random_input(Shape{2, 2, 4, 3}, g)}));
+}
+
+TEST(Matmul, BatchedProductEqualsPerBatchProducts) {
+  Generator g(22);
+  const Tensor a = Tensor::randn(Shape{3, 2, 4}, g);
+  const Tensor b = Tensor::randn(Shape{3, 4, 5}, g);
+  const Tensor c = nn_core::matmul(a, b);
+  for (int64_t i = 0; i < 3; ++i) {
+    const Tensor ci = nn_core::matmul(nn_core::squeeze(nn_core::slice(a, 0, i, i + 1), 0),
+                                      nn_core::squeeze(nn_core::slice(b, 0, i, i + 1), 0));
+    for (int64_t j = 0; j < ci.numel(); ++j) EXPECT_FLOAT_EQ(c.data()[i * 10 + j], ci.data()[j]);
+  }
+}
+
+TEST(Matmul, MismatchedInnerDimensionsThrowWithBothShapes) {
+  EXPECT_THAT(
+      [] {
+        nn_core::matmul(Tensor::zeros(Shape{2, 3}), Tensor::zeros(Shape{4, 2}));
+      },
+      ::testing::ThrowsMessage<std::invalid_argument>(
+          ::testing::HasSubstr("inner dimensions differ: [2, 3] and [4, 2]")));
+  EXPECT_THROW(nn_core::matmul(Tensor::zeros(Shape{2, 2, 3}), Tensor::zeros(Shape{3, 3, 2})),
+               std::invalid_argument);
+}
+
+TEST(Linear, OpEqualsMatmulWithTransposedWeightPlusBias) {
+  Generator g(23);
+  const Tensor x = Tensor::randn(Shape{4, 3}, g);
+  const Tensor w = Tensor::randn(Shape{2, 3}, g);
+  const Tensor b = Tensor::randn(Shape{2}, g);
+  const Tensor y = nn_core::linear(x, w, b);
+  const Tensor reference = nn_core::matmul(x, nn_core::transpose(w, 0, 1)) + b;
+  for (int64_t i = 0; i < y.numel(); ++i) EXPECT_NEAR(y.data()[i], reference.data()[i], 1e-5);
+}
+
+TEST(Linear, OpGradientsMatchFiniteDifferencesWithAndWithoutBias) {
+  Generator g(24);
+  EXPECT_TRUE(gradcheck(
+      [](const auto& in) { return nn_core::linear(in[0], in[1], in[2]); },
+      {random_input(Shape{2, 3, 4}, g), random_input(Shape{5, 4}, g), random_input(Shape{5}, g)}));
+  EXPECT_TRUE(gradcheck([](const auto& in) { return nn_core::linear(in[0], in[1]); },
+                        {random_input(Shape{3, 4}, g), random_input(Shape{2, 4}, g)}));
+}
+
+TEST(Linear, OpRejectsMismatchedShapes) {
+  EXPECT_THAT(
+      [] {
+        nn_core::linear(Tensor::zeros(Shape{2, 3}), Tensor::zeros(Shape{4, 5}));
+      },
+      ::testing::ThrowsMessage<std::invalid_argument>(
+          ::testing::HasSubstr("input [2, 3], weight [4, 5]")));
+  EXPECT_THROW(nn_core::linear(Tensor::zeros(Shape{2, 3}), Tensor::zeros(Shape{4, 3}),
+                               Tensor::zeros(Shape{3})),
+               std::invalid_argument);
+}
