@@ -9,27 +9,59 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 find_package(urdfdom REQUIRED)
+find_package(console_bridge REQUIRED)
 find_package(assimp REQUIRED)
 find_package(Eigen3 3.3 NO_MODULE REQUIRED)
 
+include(GNUInstallDirs)
+
 add_library(jaco_model
-  src/dependency_check.cpp
+  src/asset_paths.cpp
+  src/data.cpp
+  src/forward_kinematics.cpp
+  src/inverse_kinematics.cpp
+  src/jaco.cpp
+  src/jacobian.cpp
+  src/kinematic_chain.cpp
+  src/manipulability.cpp
+  src/mesh.cpp
+  src/mesh_io.cpp
+  src/model.cpp
+  src/parametric_mesh.cpp
+  src/sample_models.cpp
+  src/urdf_loader.cpp
 )
 add_library(jaco_model::jaco_model ALIAS jaco_model)
 target_compile_options(jaco_model PRIVATE -Wall -Wextra -Wpedantic)
 target_include_directories(jaco_model PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(jaco_model PUBLIC urdfdom::urdfdom_model assimp::assimp Eigen3::Eigen)
+target_link_libraries(jaco_model
+  PUBLIC Eigen3::Eigen
+  PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge assimp::assimp)
 set_target_properties(jaco_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Installed assets first, the source tree as the fallback for builds that are not installed.
+set_property(SOURCE src/asset_paths.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  JACO_MODEL_INSTALL_ASSETS_DIR="${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/jaco_model/assets"
+  JACO_MODEL_SOURCE_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets")
 
-include(GNUInstallDirs)
+add_executable(jaco_model_generate_meshes apps/jaco_model_generate_meshes.cpp)
+target_link_libraries(jaco_model_generate_meshes PRIVATE jaco_model)
+target_compile_options(jaco_model_generate_meshes PRIVATE -Wall -Wextra -Wpedantic)
+
+add_executable(jaco_model_bench bench/jaco_model_bench.cpp)
+target_link_libraries(jaco_model_bench PRIVATE jaco_model)
+target_compile_options(jaco_model_bench PRIVATE -Wall -Wextra -Wpedantic)
+
 include(CMakePackageConfigHelpers)
 install(TARGETS jaco_model EXPORT jaco_modelTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS jaco_model_generate_meshes jaco_model_bench
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/jaco_model/assets)
 install(EXPORT jaco_modelTargets NAMESPACE jaco_model:: DESTINATION share/jaco_model/cmake)
 configure_package_config_file(cmake/jaco_modelConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/jaco_modelConfig.cmake
@@ -46,8 +78,18 @@ if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_executable(test_jaco_model
-    test/test_dependency_check.cpp
+    test/test_asset_paths.cpp
+    test/test_forward_kinematics.cpp
+    test/test_inverse_kinematics.cpp
+    test/test_jaco.cpp
+    test/test_jacobian.cpp
+    test/test_manipulability.cpp
+    test/test_mesh.cpp
+    test/test_mesh_io.cpp
+    test/test_parametric_mesh.cpp
+    test/test_urdf_loader.cpp
   )
   target_link_libraries(test_jaco_model PRIVATE jaco_model GTest::gtest_main GTest::gmock)
+  target_compile_options(test_jaco_model PRIVATE -Wall -Wextra -Wpedantic)
   gtest_discover_tests(test_jaco_model DISCOVERY_TIMEOUT 60)
 endif()

@@ -10,6 +10,7 @@
   <buildtool_depend>cmake</buildtool_depend>
 
   <depend>urdfdom</depend>
+  <depend>console_bridge</depend>
   <depend>assimp</depend>
   <depend>eigen</depend>
 

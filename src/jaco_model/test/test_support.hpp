@@ -1,0 +1,32 @@
+#pragma once
+// Shared fixtures for the jaco_model tests.
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "jaco_model/jaco_model.hpp"
+
+namespace jaco_model::test_support {
+
+/// The installed-or-source j2s7s300 with tool frames, loaded once.
+inline const Model& jaco() {
+  static const Model model = jaco::load_jaco_model();
+  return model;
+}
+
+/// Uniform within the limits; continuous joints within one turn.
+inline Eigen::VectorXd random_configuration(const Model& model, std::mt19937_64& rng) {
+  Eigen::VectorXd q(model.nq);
+  for (int i = 0; i < model.nq; ++i)
+    q[i] = std::uniform_real_distribution<double>(std::max(model.lower_limits[i], -M_PI),
+                                                  std::min(model.upper_limits[i], M_PI))(rng);
+  return q;
+}
+
+/// Angle of the rotation taking `b` to `a`.
+inline double rotation_angle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
+  return Eigen::AngleAxisd(a * b.transpose()).angle();
+}
+
+}  // namespace jaco_model::test_support
