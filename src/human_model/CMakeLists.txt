@@ -25,7 +25,13 @@ add_library(human_model
   src/urdf_export.cpp
 )
 add_library(human_model::human_model ALIAS human_model)
-target_compile_options(human_model PRIVATE -Wall -Wextra -Wpedantic)
+# GCC 12 reports -W(maybe-)uninitialized inside its own AVX-512 intrinsics (_mm512_undefined_pd,
+# GCC bug 105593, fixed in 13) wherever Eigen's vectorised reductions are inlined.
+set(HUMAN_MODEL_WARNINGS -Wall -Wextra -Wpedantic)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  list(APPEND HUMAN_MODEL_WARNINGS -Wno-uninitialized -Wno-maybe-uninitialized)
+endif()
+target_compile_options(human_model PRIVATE ${HUMAN_MODEL_WARNINGS})
 target_include_directories(human_model PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
@@ -34,8 +40,12 @@ set_target_properties(human_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 find_package(CLI11 CONFIG REQUIRED)
 add_executable(human_model_export apps/human_model_export.cpp)
-target_compile_options(human_model_export PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_options(human_model_export PRIVATE ${HUMAN_MODEL_WARNINGS})
 target_link_libraries(human_model_export PRIVATE human_model CLI11::CLI11)
+
+add_executable(bench_human_model bench/bench_human_model.cpp)
+target_compile_options(bench_human_model PRIVATE ${HUMAN_MODEL_WARNINGS})
+target_link_libraries(bench_human_model PRIVATE human_model)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -73,7 +83,7 @@ if(BUILD_TESTING)
     test/test_shape_inertia.cpp
     test/test_urdf_export.cpp
   )
-  target_compile_options(test_human_model PRIVATE -Wall -Wextra -Wpedantic)
+  target_compile_options(test_human_model PRIVATE ${HUMAN_MODEL_WARNINGS})
   target_link_libraries(test_human_model PRIVATE human_model urdfdom::urdfdom_model
     GTest::gtest_main GTest::gmock)
   target_compile_definitions(test_human_model PRIVATE

@@ -347,6 +347,14 @@ int Body::joint_index(const std::string& name) const {
   throw std::invalid_argument("human_model::Body: no joint named '" + name + "'");
 }
 
+int Body::link_index(const std::string& name) const {
+  if (name == base.name) return kBaseLink;
+  for (int i = 0; i < static_cast<int>(links.size()); ++i) {
+    if (links[i].name == name) return i;
+  }
+  throw std::invalid_argument("human_model::Body: no link named '" + name + "'");
+}
+
 Body build_body(const BodyParams& params) {
   params.validate();
   return BodyBuilder(params).build();

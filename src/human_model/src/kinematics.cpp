@@ -40,17 +40,20 @@ const std::vector<Eigen::Isometry3d>& forward_kinematics(const Body& body, Data&
                                                          const Configuration& configuration) {
   check_joint_vector(configuration.q, "forward_kinematics: q");
   data.base_pose = configuration.base.transform();
-  data.link_poses.resize(body.links.size());
+  data.link_poses.resize(body.links.size(), Eigen::Isometry3d::Identity());
   // Parents precede children in PyBullet order, so one pass suffices.
   for (int i = 0; i < kNumJoints; ++i) {
     const Joint& joint = body.joints[i];
     const Eigen::Isometry3d& parent =
         joint.parent == kBaseLink ? data.base_pose : data.link_poses[joint.parent];
-    Eigen::Isometry3d pose = parent * Eigen::Translation3d(joint.origin);
+    Eigen::Isometry3d& pose = data.link_poses[i];  // bottom row stays (0 0 0 1) from Data()
+    pose.translation() = parent.translation() + parent.linear() * joint.origin;
     if (joint.type == JointType::kRevolute) {
-      pose.rotate(Eigen::AngleAxisd(configuration.q[i], joint.axis));
+      pose.linear() =
+          parent.linear() * Eigen::AngleAxisd(configuration.q[i], joint.axis).toRotationMatrix();
+    } else {
+      pose.linear() = parent.linear();
     }
-    data.link_poses[i] = pose;
   }
   data.kinematics_valid = true;
   return data.link_poses;

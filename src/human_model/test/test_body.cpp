@@ -215,7 +215,15 @@ TEST(Body, MouthLiesJustInFrontOfTheHeadSurfaceOnTheFaceSide) {
   }
 }
 
-TEST(Body, UnknownJointNameIsReported) {
+TEST(Body, LinksAreFoundByNameAndUnknownNamesAreReported) {
   const Body body = body_of(Sex::kMale);
+  EXPECT_EQ(body.link_index("chest"), human_model::kBaseLink);
+  EXPECT_EQ(body.link_index("head"), human_model::link::kHead);
+  EXPECT_EQ(body.link_index("hips"), human_model::link::kHips);
+  EXPECT_EQ(body.link_index("right_upperarm"), human_model::link::kRightUpperArm);
+  EXPECT_EQ(body.link_index("left_foot"), human_model::link::kLeftFoot);
+  for (int i = 0; i < human_model::kNumJoints; ++i)
+    EXPECT_EQ(body.link_index(body.links[i].name), i);
   EXPECT_THROW(body.joint_index("tail"), std::invalid_argument);
+  EXPECT_THROW(body.link_index("tail"), std::invalid_argument);
 }

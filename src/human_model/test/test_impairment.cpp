@@ -62,7 +62,9 @@ TEST(Impairment, RandomDrawsEveryKindWithOnlyItsOwnNumbers) {
     } else {
       EXPECT_EQ(i.strength, 1.0);
     }
-    if (i.kind != ImpairmentKind::kTremor) EXPECT_TRUE(i.tremor_amplitudes.isZero());
+    if (i.kind != ImpairmentKind::kTremor) {
+      EXPECT_TRUE(i.tremor_amplitudes.isZero());
+    }
   }
   EXPECT_EQ(seen.size(), 4u);
 }

@@ -13,7 +13,9 @@ TEST(JointLimits, LimitScaleShrinksExactlyJoints0To23) {
     const double factor = j < 24 ? 0.6 : 1.0;
     EXPECT_DOUBLE_EQ(scaled.lower[j], factor * nominal.lower[j]) << j;
     EXPECT_DOUBLE_EQ(scaled.upper[j], factor * nominal.upper[j]) << j;
-    if (j < 24) EXPECT_LT(scaled.upper[j] - scaled.lower[j], nominal.upper[j] - nominal.lower[j]);
+    if (j < 24) {
+      EXPECT_LT(scaled.upper[j] - scaled.lower[j], nominal.upper[j] - nominal.lower[j]);
+    }
   }
   EXPECT_EQ(nominal.lower[human_model::joint::kStomachFixed], 0.0);
   EXPECT_EQ(nominal.upper[human_model::joint::kStomachFixed], 0.0);

@@ -92,6 +92,8 @@ struct Body {
   const LandmarkDefinition& landmark(Landmark l) const { return landmarks.at(static_cast<int>(l)); }
   /// Index of the joint (= child link) named `name`; throws std::invalid_argument.
   int joint_index(const std::string& name) const;
+  /// Index of the link named `name` (kBaseLink for "chest"); throws std::invalid_argument.
+  int link_index(const std::string& name) const;
 };
 
 /// Builds the body of reference section 3 for `params` (validated; throws std::invalid_argument).
