@@ -12,20 +12,28 @@ find_package(nn_core CONFIG REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
 add_library(ppo
+  src/actor_critic.cpp
   src/bundled_envs.cpp
+  src/checkpoint.cpp
   src/config.cpp
   src/dependency_check.cpp
   src/env.cpp
   src/episode_recorder.cpp
+  src/evaluate.cpp
   src/gae.cpp
+  src/gaussian.cpp
+  src/metadata_codec.cpp
   src/observation_normalizer.cpp
   src/pendulum.cpp
   src/point_reach.cpp
-  src/random.cpp
+  src/policy.cpp
+  src/ppo_loss.cpp
   src/reward_scaler.cpp
   src/rollout_buffer.cpp
   src/running_mean_std.cpp
+  src/seeding.cpp
   src/thread_pool.cpp
+  src/trainer.cpp
   src/training_log.cpp
   src/vector_env.cpp
 )
@@ -38,13 +46,27 @@ find_package(Threads REQUIRED)
 target_link_libraries(ppo PUBLIC nn_core::nn_core Threads::Threads PRIVATE yaml-cpp)
 set_target_properties(ppo PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# Command-line programs and the benchmark (CLI11 is header-only and used only here).
+find_package(CLI11 CONFIG REQUIRED)
+foreach(program ppo_train ppo_eval)
+  add_executable(${program} apps/${program}.cpp)
+  target_link_libraries(${program} PRIVATE ppo CLI11::CLI11)
+  target_compile_options(${program} PRIVATE -Wall -Wextra -Wpedantic)
+endforeach()
+add_executable(ppo_bench bench/ppo_bench.cpp)
+target_link_libraries(ppo_bench PRIVATE ppo CLI11::CLI11)
+target_compile_options(ppo_bench PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_definitions(ppo_bench PRIVATE PPO_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
+
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS ppo EXPORT ppoTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS ppo_train ppo_eval ppo_bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY config/ DESTINATION share/ppo/config)
 install(EXPORT ppoTargets NAMESPACE ppo:: DESTINATION share/ppo/cmake)
 configure_package_config_file(cmake/ppoConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/ppoConfig.cmake
@@ -61,18 +83,25 @@ if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_executable(test_ppo
+    test/test_actor_critic.cpp
     test/test_config.cpp
     test/test_dependency_check.cpp
+    test/test_evaluate.cpp
     test/test_gae.cpp
+    test/test_gaussian.cpp
     test/test_normalizers.cpp
     test/test_pendulum.cpp
     test/test_point_reach.cpp
-    test/test_random.cpp
+    test/test_policy.cpp
+    test/test_ppo_loss.cpp
+    test/test_seeding.cpp
     test/test_thread_pool.cpp
+    test/test_trainer.cpp
     test/test_training_log.cpp
     test/test_vector_env.cpp
   )
   target_compile_options(test_ppo PRIVATE -Wall -Wextra -Wpedantic)
   target_link_libraries(test_ppo PRIVATE ppo GTest::gtest_main GTest::gmock)
+  target_compile_definitions(test_ppo PRIVATE PPO_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
   gtest_discover_tests(test_ppo DISCOVERY_TIMEOUT 60)
 endif()

@@ -176,17 +176,11 @@ std::vector<std::pair<std::string, std::string>> config_field_help() {
   return help;
 }
 
-Config load_config(const std::string& path, const std::string& section) {
-  const std::string where = "config " + path + ": ";
+namespace {
+
+Config config_from_node(const YAML::Node& root, const std::string& where,
+                        const std::string& section) {
   const std::string prefix = section.empty() ? "" : section + ".";
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw std::invalid_argument(where + "cannot open the file");
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(where + "not valid YAML: " + e.what());
-  }
   YAML::Node map = root;
   if (!section.empty()) {
     if (!root.IsMap() || !root[section])
@@ -221,6 +215,33 @@ Config load_config(const std::string& path, const std::string& section) {
     throw std::invalid_argument(where + prefix + e.what());
   }
   return config;
+}
+
+}  // namespace
+
+Config load_config(const std::string& path, const std::string& section) {
+  const std::string where = "config " + path + ": ";
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw std::invalid_argument(where + "cannot open the file");
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(where + "not valid YAML: " + e.what());
+  }
+  return config_from_node(root, where, section);
+}
+
+Config parse_config(const std::string& yaml_text, const std::string& source,
+                    const std::string& section) {
+  const std::string where = "config " + source + ": ";
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(where + "not valid YAML: " + e.what());
+  }
+  return config_from_node(root, where, section);
 }
 
 std::string to_yaml(const Config& config) {

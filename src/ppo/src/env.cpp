@@ -38,4 +38,15 @@ std::optional<double> Info::get(const std::string& key) const {
   return std::nullopt;
 }
 
+void step_clipped(Env& env, const float* action, std::vector<float>& applied_action,
+                  StepResult& result) {
+  env.action_space().clip(action, applied_action);
+  result.info.clear();
+  env.step(applied_action, result);
+  if (result.observation.size() != env.observation_space().size())
+    throw std::logic_error("env step() wrote " + std::to_string(result.observation.size()) +
+                           " observation values, its observation space has " +
+                           std::to_string(env.observation_space().size()));
+}
+
 }  // namespace ppo

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <nn_core/generator.hpp>
 
 namespace ppo {
 
@@ -18,9 +19,9 @@ Pendulum::Pendulum(std::size_t max_episode_steps)
       max_episode_steps_(max_episode_steps) {}
 
 void Pendulum::reset(std::uint64_t seed, std::vector<float>& observation) {
-  Random random(seed);
-  theta_ = random.uniform(-M_PI, M_PI);
-  theta_dot_ = random.uniform(-1.0, 1.0);
+  nn_core::Generator generator(seed);
+  theta_ = -M_PI + 2.0 * M_PI * generator.uniform_double();
+  theta_dot_ = -1.0 + 2.0 * generator.uniform_double();
   steps_ = 0;
   observe(observation);
 }

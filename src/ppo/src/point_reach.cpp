@@ -2,8 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-
-#include "ppo/random.hpp"
+#include <nn_core/generator.hpp>
 
 namespace ppo {
 
@@ -13,9 +12,10 @@ PointReach::PointReach(std::size_t max_episode_steps)
       max_episode_steps_(max_episode_steps) {}
 
 void PointReach::reset(std::uint64_t seed, std::vector<float>& observation) {
-  Random random(seed);
-  for (int i = 0; i < 2; ++i) position_[i] = random.uniform(-kArenaHalfWidth, kArenaHalfWidth);
-  for (int i = 0; i < 2; ++i) goal_[i] = random.uniform(-kArenaHalfWidth, kArenaHalfWidth);
+  nn_core::Generator generator(seed);
+  const auto draw = [&] { return kArenaHalfWidth * (2.0 * generator.uniform_double() - 1.0); };
+  for (double& p : position_) p = draw();
+  for (double& g : goal_) g = draw();
   steps_ = 0;
   observe(observation);
 }

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "ppo/random.hpp"
+#include "ppo/seeding.hpp"
 
 namespace ppo {
 
@@ -71,13 +71,7 @@ void VectorEnv::reset() {
 
 void VectorEnv::advance(std::size_t env_index, const float* action) {
   Slot& slot = slots_[env_index];
-  action_space_.clip(action, slot.applied_action);
-  slot.result.info.clear();
-  slot.env->step(slot.applied_action, slot.result);
-  if (slot.result.observation.size() != obs_dim())
-    throw std::logic_error("VectorEnv: env " + std::to_string(env_index) + " step() wrote " +
-                           std::to_string(slot.result.observation.size()) +
-                           " observation values, expected " + std::to_string(obs_dim()));
+  step_clipped(*slot.env, action, slot.applied_action, slot.result);
   slot.recorder.record(slot.applied_action, slot.result);
   slot.episode_ended = slot.result.terminated || slot.result.truncated;
   if (!slot.episode_ended) {

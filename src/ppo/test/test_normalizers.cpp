@@ -1,15 +1,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <nn_core/generator.hpp>
 #include <vector>
 
 #include "ppo/observation_normalizer.hpp"
-#include "ppo/random.hpp"
 #include "ppo/reward_scaler.hpp"
 #include "ppo/running_mean_std.hpp"
 
 TEST(RunningMeanStd, BatchMergesEqualStatisticsOfAllDataAtOnce) {
-  ppo::Random random(11);
+  nn_core::Generator random(11);
   std::vector<float> data(3 * 100);
   for (auto& x : data) x = static_cast<float>(random.normal() * 3.0 + 1.5);
   ppo::RunningMeanStd in_parts(3), at_once(3);

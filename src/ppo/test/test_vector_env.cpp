@@ -1,10 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <nn_core/generator.hpp>
 #include <vector>
 
 #include "ppo/pendulum.hpp"
 #include "ppo/point_reach.hpp"
-#include "ppo/random.hpp"
 #include "ppo/vector_env.hpp"
 
 namespace {
@@ -13,9 +13,9 @@ ppo::EnvFactory pendulum_factory() {
   return [] { return std::make_unique<ppo::Pendulum>(); };
 }
 
-std::vector<float> random_actions(ppo::Random& random, std::size_t n) {
+std::vector<float> random_actions(nn_core::Generator& random, std::size_t n) {
   std::vector<float> actions(n);
-  for (auto& a : actions) a = static_cast<float>(random.uniform(-3.0, 3.0));
+  for (auto& a : actions) a = static_cast<float>(-3.0 + 6.0 * random.uniform_double());
   return actions;
 }
 
@@ -23,7 +23,7 @@ std::vector<float> random_actions(ppo::Random& random, std::size_t n) {
 std::vector<float> run(std::size_t num_threads, int steps) {
   ppo::VectorEnv envs(pendulum_factory(), 5, 123, num_threads);
   envs.reset();
-  ppo::Random random(9);
+  nn_core::Generator random(9);
   std::vector<float> trace;
   for (int t = 0; t < steps; ++t) {
     envs.step(random_actions(random, 5));
@@ -68,7 +68,7 @@ TEST(VectorEnv, HookReceivesEpisodesThatReplayFromTheirSeed) {
   std::vector<ppo::Trajectory> seen;
   envs.set_trajectory_hook([&](const ppo::Trajectory& t) { seen.push_back(t); });
   envs.reset();
-  ppo::Random random(1);
+  nn_core::Generator random(1);
   for (int t = 0; t < 120; ++t) envs.step(random_actions(random, 6));
   ASSERT_GE(seen.size(), 6u);
   for (const auto& episode : seen) {
@@ -94,10 +94,10 @@ TEST(VectorEnv, HookReceivesEpisodesThatReplayFromTheirSeed) {
 TEST(VectorEnv, RestoredStateContinuesExactly) {
   ppo::VectorEnv original(pendulum_factory(), 3, 31);
   original.reset();
-  ppo::Random random(4);
+  nn_core::Generator random(4);
   for (int t = 0; t < 250; ++t) original.step(random_actions(random, 3));
   const ppo::VectorEnv::State saved = original.state();
-  ppo::Random random_copy = random;
+  nn_core::Generator random_copy = random;
 
   ppo::VectorEnv restored(pendulum_factory(), 3, 31);
   restored.restore(saved);

@@ -62,6 +62,10 @@ std::vector<std::pair<std::string, std::string>> config_field_help();
 /// types and invalid values throw std::invalid_argument "config <path>: <section.field> ...".
 Config load_config(const std::string& path, const std::string& section = "");
 
+/// As load_config, from YAML text; `source` stands for the file name in messages.
+Config parse_config(const std::string& yaml_text, const std::string& source,
+                    const std::string& section = "");
+
 /// The config as a YAML map that load_config() reads back to an equal Config.
 std::string to_yaml(const Config& config);
 

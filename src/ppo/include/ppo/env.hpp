@@ -61,6 +61,11 @@ class Env {
   virtual void step(const std::vector<float>& action, StepResult& result) = 0;
 };
 
+/// Clips `action` to env.action_space() into applied_action, clears result.info and steps the
+/// env. Throws std::logic_error if the env writes an observation of the wrong size.
+void step_clipped(Env& env, const float* action, std::vector<float>& applied_action,
+                  StepResult& result);
+
 /// Makes a fresh env; the vectorised runner calls it once per sub-env.
 using EnvFactory = std::function<std::unique_ptr<Env>()>;
 

@@ -2,7 +2,6 @@
 // Gymnasium's Pendulum-v1 (classic_control/pendulum.py, gymnasium 0.29.1) with its registry time
 // limit of 200 steps: swing a pendulum up and hold it upright with a bounded torque.
 #include "ppo/env.hpp"
-#include "ppo/random.hpp"
 
 namespace ppo {
 
