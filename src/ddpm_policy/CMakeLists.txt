@@ -14,7 +14,6 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 add_library(ddpm_policy
   src/config.cpp
   src/config_fields.cpp
-  src/dependency_check.cpp
   src/diffusion_planner.cpp
   src/executor.cpp
   src/hdf5_trajectories.cpp
@@ -58,7 +57,6 @@ if(BUILD_TESTING)
   add_executable(test_ddpm_policy
     test/test_config.cpp
     test/test_config_fields.cpp
-    test/test_dependency_check.cpp
     test/test_diffusion_planner.cpp
     test/test_executor.cpp
     test/test_hdf5_trajectories.cpp

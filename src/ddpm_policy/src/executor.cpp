@@ -20,7 +20,7 @@ RecedingHorizonExecutor::RecedingHorizonExecutor(std::shared_ptr<ActionPlanner> 
 }
 
 void RecedingHorizonExecutor::reset(std::uint64_t seed) {
-  rng_.seed(seed);
+  rng_ = Rng(seed);
   started_ = true;
   steps_ = 0;
   plans_ = 0;

@@ -16,14 +16,14 @@ class ScriptedPlanner : public ActionPlanner {
   int action_dim() const override { return 1; }
   RowMatrix plan(const RowMatrix& obs_history, Rng& rng) override {
     histories.push_back(obs_history);
-    draws.push_back(rng());
+    draws.push_back(rng.next_u64());
     RowMatrix actions(horizon_, 1);
     for (int k = 0; k < horizon_; ++k) actions(k, 0) = 100.0f * plans_made + k;
     ++plans_made;
     return actions;
   }
   std::vector<RowMatrix> histories;
-  std::vector<Rng::result_type> draws;
+  std::vector<uint64_t> draws;
   int plans_made = 0;
 
  private:

@@ -32,17 +32,19 @@ TEST(MinMaxNormalizer, ConstantFeatureMapsToZeroWithUnitScale) {
 }
 
 TEST(MinMaxNormalizer, RestoresFromSavedParameters) {
-  const MinMaxNormalizer fitted = MinMaxNormalizer::fit(RowMatrix::Random(10, 4));
+  Rng rng(12);
+  const MinMaxNormalizer fitted = MinMaxNormalizer::fit(standard_normal(10, 4, rng));
   const MinMaxNormalizer restored =
       MinMaxNormalizer::from_parameters(fitted.scale(), fitted.offset(), "normalizer.obs");
-  const RowMatrix x = RowMatrix::Random(3, 4);
+  const RowMatrix x = standard_normal(3, 4, rng);
   EXPECT_EQ(restored.normalize(x), fitted.normalize(x));
 }
 
 TEST(MinMaxNormalizer, RejectsBadInput) {
   using testing::HasSubstr;
   using testing::ThrowsMessage;
-  const MinMaxNormalizer normalizer = MinMaxNormalizer::fit(RowMatrix::Random(5, 3));
+  Rng rng(13);
+  const MinMaxNormalizer normalizer = MinMaxNormalizer::fit(standard_normal(5, 3, rng));
   EXPECT_THAT(
       [&] { normalizer.normalize(RowMatrix::Zero(2, 4)); },
       ThrowsMessage<std::invalid_argument>(HasSubstr("expected 3 features per row, got 4")));

@@ -55,7 +55,7 @@ class RecedingHorizonExecutor {
  private:
   std::shared_ptr<ActionPlanner> planner_;
   ExecutionHorizon horizon_;
-  Rng rng_;
+  Rng rng_{0};
   bool started_ = false;
   int steps_ = 0;
   int plans_ = 0;
