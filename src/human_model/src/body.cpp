@@ -117,9 +117,20 @@ Eigen::Isometry3d frame(const Eigen::Vector3d& translation,
   return t;
 }
 
-// PyBullet capsules lie along z; human_creation.py turns the torso ones to x and the feet to y.
-const Eigen::Matrix3d kAlongX = Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitY()).matrix();
-const Eigen::Matrix3d kAlongY = Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitX()).matrix();
+// PyBullet capsules lie along z; human_creation.py turns the torso ones to x (Euler (0, pi/2, 0))
+// and the feet to y (Euler (pi/2, 0, 0)). Written exactly so no rounding noise reaches the URDF.
+Eigen::Matrix3d rotation_y_quarter() {
+  Eigen::Matrix3d r;
+  r << 0, 0, 1, 0, 1, 0, -1, 0, 0;
+  return r;
+}
+Eigen::Matrix3d rotation_x_quarter() {
+  Eigen::Matrix3d r;
+  r << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+  return r;
+}
+const Eigen::Matrix3d kAlongX = rotation_y_quarter();
+const Eigen::Matrix3d kAlongY = rotation_x_quarter();
 
 Shape shape(const std::string& name, Geometry geometry, const Eigen::Isometry3d& origin) {
   return Shape{name, geometry, origin, true};

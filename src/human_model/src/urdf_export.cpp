@@ -12,7 +12,7 @@ constexpr double kPi = 3.14159265358979323846;
 std::string vec(const Eigen::Vector3d& v) {
   std::ostringstream out;
   out.precision(12);
-  out << v.x() << ' ' << v.y() << ' ' << v.z();
+  out << v.x() + 0.0 << ' ' << v.y() + 0.0 << ' ' << v.z() + 0.0;  // + 0.0 turns -0 into 0
   return out.str();
 }
 
@@ -29,7 +29,7 @@ std::string origin(const Eigen::Isometry3d& t) {
 std::string number(double v) {
   std::ostringstream out;
   out.precision(12);
-  out << v;
+  out << v + 0.0;
   return out.str();
 }
 

@@ -227,3 +227,22 @@ TEST(Body, LinksAreFoundByNameAndUnknownNamesAreReported) {
   EXPECT_THROW(body.joint_index("tail"), std::invalid_argument);
   EXPECT_THROW(body.link_index("tail"), std::invalid_argument);
 }
+
+TEST(Body, TorsoCapsulesLieAlongXAndFeetAlongYAsRotatedInTheReference) {
+  const Body body = body_of(Sex::kMale);
+  const auto axis_of_shape = [&](int link) {
+    const Eigen::Isometry3d& origin = body.link(link).shapes.front().origin;
+    EXPECT_TRUE(origin.linear().isUnitary(1e-15));
+    EXPECT_DOUBLE_EQ(origin.linear().determinant(), 1.0);
+    return Eigen::Vector3d(origin.linear() * Eigen::Vector3d::UnitZ());
+  };
+  const Eigen::Matrix3d euler_y = Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitY()).matrix();
+  EXPECT_TRUE(body.base.shapes.front().origin.linear().isApprox(euler_y, 1e-15));
+  for (int link : {human_model::kBaseLink, human_model::link::kRightPecs,
+                   human_model::link::kStomach, human_model::link::kHips}) {
+    EXPECT_TRUE(axis_of_shape(link).cwiseAbs().isApprox(Eigen::Vector3d::UnitX())) << link;
+  }
+  EXPECT_TRUE(
+      axis_of_shape(human_model::link::kRightFoot).cwiseAbs().isApprox(Eigen::Vector3d::UnitY()));
+  EXPECT_TRUE(axis_of_shape(human_model::link::kRightShin).isApprox(Eigen::Vector3d::UnitZ()));
+}
