@@ -13,6 +13,7 @@ find_package(yaml-cpp REQUIRED)
 
 add_library(ppo
   src/actor_critic.cpp
+  src/allocator_tuning.cpp
   src/bundled_envs.cpp
   src/checkpoint.cpp
   src/config.cpp
