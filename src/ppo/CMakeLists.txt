@@ -105,4 +105,14 @@ if(BUILD_TESTING)
   target_link_libraries(test_ppo PRIVATE ppo GTest::gtest_main GTest::gmock)
   target_compile_definitions(test_ppo PRIVATE PPO_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
   gtest_discover_tests(test_ppo DISCOVERY_TIMEOUT 60)
+
+  # The apps: bad input is reported as "error: ..." (exit 2); a short run trains and evaluates.
+  add_test(NAME ppo_train_reports_bad_steps
+    COMMAND ppo_train --env pendulum --steps -5 --out ${CMAKE_CURRENT_BINARY_DIR}/app_test_bad)
+  set_tests_properties(ppo_train_reports_bad_steps PROPERTIES
+    PASS_REGULAR_EXPRESSION "error: options: total_timesteps must be > 0 \\(got -5\\)")
+  add_test(NAME ppo_train_then_eval_point_reach
+    COMMAND sh -c "$<TARGET_FILE:ppo_train> --config ${CMAKE_CURRENT_SOURCE_DIR}/config/point_reach.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/app_test_run --quiet && $<TARGET_FILE:ppo_eval> ${CMAKE_CURRENT_BINARY_DIR}/app_test_run/checkpoint.safetensors --episodes 50")
+  set_tests_properties(ppo_train_then_eval_point_reach PROPERTIES
+    PASS_REGULAR_EXPRESSION "\"success_rate\":(1|0\\.9)")
 endif()
