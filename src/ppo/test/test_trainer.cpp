@@ -2,9 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 
 #include "ppo/bundled_envs.hpp"
 #include "ppo/evaluate.hpp"
+#include "ppo/pendulum.hpp"
 #include "ppo/trainer.hpp"
 
 namespace {
@@ -151,4 +153,52 @@ TEST(Trainer, LearnsPointReach) {
             << after.mean_return() << ", " << seconds << " s\n";
   EXPECT_LT(before, 0.5);
   EXPECT_GE(after.success_rate(), 0.95);
+}
+
+TEST(Trainer, KlEarlyStopCutsTheEpochs) {
+  ppo::Config config = tiny_config();
+  config.update_epochs = 8;
+  config.learning_rate = 1e-2;
+  config.target_kl = 1e-9;
+  ppo::Trainer trainer(config, ppo::bundled_env_factory(config.env));
+  std::vector<std::int64_t> epochs;
+  trainer.set_update_callback([&](const ppo::UpdateStats& s) { epochs.push_back(s.epochs_run); });
+  trainer.train_until(2);
+  ASSERT_EQ(epochs.size(), 2u);
+  for (std::int64_t e : epochs) EXPECT_EQ(e, 1);
+}
+
+namespace {
+
+// Pendulum whose rewards turn NaN: training must stop with a Diverged report.
+class NanRewardPendulum final : public ppo::Env {
+ public:
+  const ppo::Box& observation_space() const override { return inner_.observation_space(); }
+  const ppo::Box& action_space() const override { return inner_.action_space(); }
+  void reset(std::uint64_t seed, std::vector<float>& observation) override {
+    inner_.reset(seed, observation);
+  }
+  void step(const std::vector<float>& action, ppo::StepResult& result) override {
+    inner_.step(action, result);
+    result.reward = std::nan("");
+  }
+
+ private:
+  ppo::Pendulum inner_;
+};
+
+}  // namespace
+
+TEST(Trainer, NanLossIsReportedAsDivergedWithTheIteration) {
+  ppo::Config config = tiny_config();
+  config.normalize_reward = false;
+  ppo::Trainer trainer(config, [] { return std::make_unique<NanRewardPendulum>(); });
+  try {
+    trainer.train();
+    FAIL() << "expected ppo::Diverged";
+  } catch (const ppo::Diverged& e) {
+    EXPECT_EQ(e.iteration, 1);
+    EXPECT_TRUE(std::isnan(e.loss));
+    EXPECT_THAT(e.what(), testing::HasSubstr("iteration 1"));
+  }
 }
