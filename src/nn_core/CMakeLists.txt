@@ -16,13 +16,18 @@ add_library(nn_core
   src/adam.cpp
   src/arithmetic.cpp
   src/autograd.cpp
+  src/buffer.cpp
   src/clip_grad.cpp
   src/dependency_check.cpp
+  src/distributions.cpp
   src/elementwise.cpp
+  src/ema.cpp
   src/gemm_config.cpp
   src/generator.cpp
   src/init.cpp
   src/linear.cpp
+  src/loss.cpp
+  src/lr_schedule.cpp
   src/matmul.cpp
   src/module.cpp
   src/optimizer.cpp
@@ -31,6 +36,7 @@ add_library(nn_core
   src/sequential.cpp
   src/sgd.cpp
   src/shape.cpp
+  src/small_gemv.cpp
   src/shape_ops.cpp
   src/tensor.cpp
 )
@@ -47,8 +53,13 @@ target_include_directories(nn_core PUBLIC
 target_link_libraries(nn_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
 set_target_properties(nn_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+add_executable(nn_core_bench bench/nn_core_bench.cpp)
+target_compile_options(nn_core_bench PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(nn_core_bench PRIVATE nn_core)
+
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+install(TARGETS nn_core_bench RUNTIME DESTINATION lib/${PROJECT_NAME})
 install(TARGETS nn_core EXPORT nn_coreTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -75,10 +86,13 @@ if(BUILD_TESTING)
     test/test_autograd.cpp
     test/test_clip_grad.cpp
     test/test_dependency_check.cpp
+    test/test_distributions.cpp
     test/test_elementwise.cpp
+    test/test_ema.cpp
     test/test_generator.cpp
     test/test_init.cpp
     test/test_learning.cpp
+    test/test_lr_schedule.cpp
     test/test_matmul.cpp
     test/test_module.cpp
     test/test_optimizer.cpp

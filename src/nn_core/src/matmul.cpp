@@ -4,6 +4,7 @@
 
 #include "gemm_config.hpp"
 #include "op_support.hpp"
+#include "small_gemv.hpp"
 
 namespace nn_core {
 
@@ -100,12 +101,18 @@ Tensor linear(const Tensor& x, const Tensor& weight, const Tensor& bias) {
   detail::configure_gemm();
   const int64_t rows = x.numel() / in;
   Tensor out = detail::empty_like_shape(x.shape().with(-1, out_features));
-  auto y = matrix(out.data(), rows, out_features);
-  if (bias.defined()) {
-    y.rowwise() = detail::row_vector(bias.data(), out_features);
-    y.noalias() += matrix(x.data(), rows, in) * matrix(weight.data(), out_features, in).transpose();
-  } else {
-    y.noalias() = matrix(x.data(), rows, in) * matrix(weight.data(), out_features, in).transpose();
+  const float* bias_data = bias.defined() ? bias.data() : nullptr;
+  if (!detail::small_linear(x.data(), weight.data(), bias_data, out.data(), rows, out_features,
+                            in)) {
+    auto y = matrix(out.data(), rows, out_features);
+    const auto product =
+        matrix(x.data(), rows, in) * matrix(weight.data(), out_features, in).transpose();
+    if (bias_data != nullptr) {
+      y.rowwise() = detail::row_vector(bias_data, out_features);
+      y.noalias() += product;
+    } else {
+      y.noalias() = product;
+    }
   }
   auto backward = [rows, in, out_features](TensorImpl& output, const auto& inputs) {
     const auto g = matrix(static_cast<const float*>(output.grad.data()), rows, out_features);

@@ -79,3 +79,15 @@ TEST(Linear, OpRejectsMismatchedShapes) {
                                Tensor::zeros(Shape{3})),
                std::invalid_argument);
 }
+
+TEST(Linear, FewRowKernelAgreesWithTheBatchedProduct) {
+  Generator g(25);
+  const Tensor w = Tensor::randn(Shape{37, 29}, g);
+  const Tensor b = Tensor::randn(Shape{37}, g);
+  const Tensor batch = Tensor::randn(Shape{9, 29}, g);
+  const Tensor all = nn_core::linear(batch, w, b);
+  for (int64_t rows : {1, 3, 4}) {
+    const Tensor few = nn_core::linear(nn_core::slice(batch, 0, 0, rows), w, b);
+    for (int64_t i = 0; i < few.numel(); ++i) EXPECT_NEAR(few.data()[i], all.data()[i], 1e-4);
+  }
+}

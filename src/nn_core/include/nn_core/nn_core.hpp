@@ -15,6 +15,10 @@
 #include "nn_core/reduction.hpp"
 #include "nn_core/shape_ops.hpp"
 
+// ---- Losses and distributions ------------------------------------------------------------------
+#include "nn_core/distributions.hpp"
+#include "nn_core/loss.hpp"
+
 // ---- Modules ------------------------------------------------------------------------------------
 #include "nn_core/activations.hpp"
 #include "nn_core/init.hpp"
@@ -25,6 +29,8 @@
 // ---- Optimisation -------------------------------------------------------------------------------
 #include "nn_core/adam.hpp"
 #include "nn_core/clip_grad.hpp"
+#include "nn_core/ema.hpp"
+#include "nn_core/lr_schedule.hpp"
 #include "nn_core/optimizer.hpp"
 #include "nn_core/sgd.hpp"
 
