@@ -15,6 +15,13 @@ find_package(Eigen3 3.3 NO_MODULE REQUIRED)
 
 include(GNUInstallDirs)
 
+# GCC 12 reports -W(maybe-)uninitialized inside its own AVX-512 intrinsics (_mm512_undefined_pd,
+# GCC bug 105593, fixed in 13) wherever Eigen's vectorised code is inlined; same as nn_core.
+set(JACO_MODEL_WARNINGS -Wall -Wextra -Wpedantic)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  list(APPEND JACO_MODEL_WARNINGS -Wno-uninitialized -Wno-maybe-uninitialized)
+endif()
+
 add_library(jaco_model
   src/asset_paths.cpp
   src/data.cpp
@@ -32,7 +39,7 @@ add_library(jaco_model
   src/urdf_loader.cpp
 )
 add_library(jaco_model::jaco_model ALIAS jaco_model)
-target_compile_options(jaco_model PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_options(jaco_model PRIVATE ${JACO_MODEL_WARNINGS})
 target_include_directories(jaco_model PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
@@ -47,11 +54,11 @@ set_property(SOURCE src/asset_paths.cpp APPEND PROPERTY COMPILE_DEFINITIONS
 
 add_executable(jaco_model_generate_meshes apps/jaco_model_generate_meshes.cpp)
 target_link_libraries(jaco_model_generate_meshes PRIVATE jaco_model)
-target_compile_options(jaco_model_generate_meshes PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_options(jaco_model_generate_meshes PRIVATE ${JACO_MODEL_WARNINGS})
 
 add_executable(jaco_model_bench bench/jaco_model_bench.cpp)
 target_link_libraries(jaco_model_bench PRIVATE jaco_model)
-target_compile_options(jaco_model_bench PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_options(jaco_model_bench PRIVATE ${JACO_MODEL_WARNINGS})
 
 include(CMakePackageConfigHelpers)
 install(TARGETS jaco_model EXPORT jaco_modelTargets
@@ -90,6 +97,6 @@ if(BUILD_TESTING)
     test/test_urdf_loader.cpp
   )
   target_link_libraries(test_jaco_model PRIVATE jaco_model GTest::gtest_main GTest::gmock)
-  target_compile_options(test_jaco_model PRIVATE -Wall -Wextra -Wpedantic)
+  target_compile_options(test_jaco_model PRIVATE ${JACO_MODEL_WARNINGS})
   gtest_discover_tests(test_jaco_model DISCOVERY_TIMEOUT 60)
 endif()

@@ -57,10 +57,10 @@ std::vector<LinkShape> jaco_link_shapes() {
   };
   for (int i = 1; i <= 3; ++i) {
     const std::string index = std::to_string(i);
-    shapes.push_back(
-        {"j2s7s300_link_finger_" + index, parts({{"finger", make_capsule(o, finger_tip, 0.009)}})});
+    shapes.push_back({"j2s7s300_link_finger_" + index,
+                      parts({{"finger", make_capsule(o, finger_tip, 0.009, 16, 4)}})});
     shapes.push_back({"j2s7s300_link_finger_tip_" + index,
-                      parts({{"tip", make_capsule(o, {0.035, 0, 0}, 0.008)}})});
+                      parts({{"tip", make_capsule(o, {0.035, 0, 0}, 0.008, 16, 4)}})});
   }
   return shapes;
 }

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "jaco_model/forward_kinematics.hpp"
 #include "kinematic_chain.hpp"
 
 namespace jaco_model {
@@ -182,6 +183,7 @@ bool solve_ik(const Model& model, Data& data, const IkRequest& request, IkResult
       break;
     }
   }
+  forward_kinematics(model, data, result.q);
   return result.success;
 }
 

@@ -143,6 +143,12 @@ TEST(SolveIk, SolvesThePlanarSample) {
   IkResult result;
   ASSERT_TRUE(jaco_model::solve_ik(model, data, request, result));
   EXPECT_NEAR(result.q.sum(), 1.0, 1e-3);
+  // The solver leaves the solution's kinematics in data.
+  EXPECT_EQ(data.q, result.q);
+  EXPECT_LT((jaco_model::frame_pose(model, data, request.frame).translation() -
+             request.target.translation())
+                .norm(),
+            request.position_tolerance);
 }
 
 TEST(SolveIk, BadRequestsNameTheField) {

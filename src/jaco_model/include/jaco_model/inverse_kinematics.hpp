@@ -38,8 +38,9 @@ struct IkResult {
   void clear() { *this = IkResult(); }
 };
 
-/// Solves for q with the frame at request.target, every movable joint within its limits.
-/// Deterministic for a given request. Returns result.success.
+/// Solves for q with the frame at request.target, every movable joint within its limits, and
+/// leaves forward_kinematics(result.q) in `data`. Deterministic for a given request. Returns
+/// result.success.
 /// Throws std::invalid_argument on a bad frame id, q_seed, tolerance or count.
 bool solve_ik(const Model& model, Data& data, const IkRequest& request, IkResult& result);
 
