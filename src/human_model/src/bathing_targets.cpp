@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "angles.hpp"
+
 namespace human_model {
 
 std::vector<Eigen::Vector3d> capsule_surface_points(const Eigen::Vector3d& p1,
@@ -17,7 +19,6 @@ std::vector<Eigen::Vector3d> capsule_surface_points(const Eigen::Vector3d& p1,
             << ", " << radius << ", " << spacing << ")";
     throw std::invalid_argument(message.str());
   }
-  constexpr double kPi = 3.14159265358979323846;
   const Eigen::Vector3d axis = (p2 - p1) / length;
   // The reference's orthogonal_vector: cross the axis with the unit vector after its largest entry.
   Eigen::Index largest = 0;

@@ -2,18 +2,14 @@
 
 #include <stdexcept>
 
+#include "angles.hpp"
 #include "human_model/bathing_targets.hpp"
 #include "human_model/shape_inertia.hpp"
 
 namespace human_model {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kTargetSpacing = 0.03;  // bed_bathing.py distance_between_points
-
-double deg(double degrees) {
-  return degrees * kPi / 180.0;
-}
 
 /// Every length of reference section 3.3 (human_creation.py) for one body, scales applied:
 /// radii follow radius_scale, lengths along the limbs height_scale, as the reference does.

@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "uniform.hpp"
+
 namespace human_model {
 
 Sex parse_sex(const std::string& text, const std::string& field) {
@@ -14,6 +16,10 @@ Sex parse_sex(const std::string& text, const std::string& field) {
 
 const char* to_string(Sex sex) {
   return sex == Sex::kMale ? "male" : "female";
+}
+
+Sex draw_sex(std::mt19937_64& rng) {
+  return uniform_index(rng, 2) == 0 ? Sex::kMale : Sex::kFemale;
 }
 
 void BodyParams::validate() const {

@@ -3,19 +3,11 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "angles.hpp"
 #include "human_model/joint_index.hpp"
 #include "uniform.hpp"
 
 namespace human_model {
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-double deg(double degrees) {
-  return degrees * kPi / 180.0;
-}
-
-}  // namespace
-
 const char* to_string(ImpairmentKind kind) {
   switch (kind) {
     case ImpairmentKind::kNone:

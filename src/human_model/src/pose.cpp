@@ -3,15 +3,11 @@
 #include <algorithm>
 #include <utility>
 
+#include "angles.hpp"
 #include "uniform.hpp"
 
 namespace human_model {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-double deg(double degrees) {
-  return degrees * kPi / 180.0;
-}
 
 Eigen::Quaterniond supine_orientation() {  // Euler (-pi/2, 0, 0)
   return Eigen::Quaterniond(Eigen::AngleAxisd(-kPi / 2, Eigen::Vector3d::UnitX()));

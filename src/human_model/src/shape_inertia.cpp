@@ -2,10 +2,10 @@
 
 #include <cmath>
 
+#include "angles.hpp"
+
 namespace human_model {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 struct VolumeOf {
   double operator()(const Capsule& c) const {

@@ -4,10 +4,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "angles.hpp"
+
 namespace human_model {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 std::string vec(const Eigen::Vector3d& v) {
   std::ostringstream out;

@@ -33,3 +33,15 @@ TEST(BodyParams, RejectsNonPositiveOrNonFiniteScales) {
   EXPECT_THROW(nan_height.validate(), std::invalid_argument);
   EXPECT_NO_THROW(BodyParams{}.validate());
 }
+
+TEST(BodyParams, DrawSexIsSeededAndGivesBothSexes) {
+  int male = 0;
+  for (uint64_t seed = 0; seed < 400; ++seed) {
+    std::mt19937_64 a(seed), b(seed);
+    const Sex sex = human_model::draw_sex(a);
+    EXPECT_EQ(sex, human_model::draw_sex(b));
+    male += sex == Sex::kMale;
+  }
+  EXPECT_GT(male, 150);
+  EXPECT_LT(male, 250);
+}

@@ -1,5 +1,6 @@
 #pragma once
 // The three numbers that choose a body: sex and the two scales of Assistive Gym's config.ini.
+#include <random>
 #include <string>
 
 namespace human_model {
@@ -10,6 +11,8 @@ enum class Sex { kMale, kFemale };
 Sex parse_sex(const std::string& text, const std::string& field = "sex");
 /// "male" or "female".
 const char* to_string(Sex sex);
+/// Male or female with probability 1/2 each, as Assistive Gym's gender='random'.
+Sex draw_sex(std::mt19937_64& rng);
 
 struct BodyParams {
   Sex sex = Sex::kMale;
