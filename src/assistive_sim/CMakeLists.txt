@@ -22,9 +22,14 @@ add_library(assistive_sim
   src/bullet_shapes.cpp
   src/bullet_world.cpp
   src/collision_queries.cpp
+  src/env.cpp
   src/fcl_body.cpp
+  src/feeding_task.cpp
   src/multibody_instance.cpp
+  src/props.cpp
+  src/scripted_feeding_controller.cpp
   src/static_body.cpp
+  src/task_registry.cpp
 )
 add_library(assistive_sim::assistive_sim ALIAS assistive_sim)
 target_compile_options(assistive_sim PRIVATE -Wall -Wextra -Wpedantic)
@@ -35,8 +40,13 @@ target_link_libraries(assistive_sim PUBLIC ${BULLET_LIBRARIES} fcl assimp::assim
 target_include_directories(assistive_sim SYSTEM PUBLIC ${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR})
 set_target_properties(assistive_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+add_executable(assistive_sim_rollout apps/rollout.cpp)
+target_link_libraries(assistive_sim_rollout PRIVATE assistive_sim)
+target_compile_options(assistive_sim_rollout PRIVATE -Wall -Wextra -Wpedantic)
+
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+install(TARGETS assistive_sim_rollout RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS assistive_sim EXPORT assistive_simTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -11,6 +11,9 @@
 namespace assistive_sim {
 namespace {
 
+constexpr const char* kCapsulePrefix = "capsule:";
+constexpr const char* kCapsuleCapPrefix = "capsule_cap:";
+
 Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
@@ -35,6 +38,9 @@ Shape shape_from_urdf(const urdf::Collision& collision, const std::string& link_
     }
     case urdf::Geometry::CYLINDER: {
       const auto& cylinder = static_cast<const urdf::Cylinder&>(*collision.geometry);
+      if (collision.name.rfind(kCapsulePrefix, 0) == 0) {
+        return Shape::capsule(cylinder.radius, cylinder.length, origin);
+      }
       return Shape::cylinder(cylinder.radius, cylinder.length, origin);
     }
     case urdf::Geometry::MESH: {
@@ -76,7 +82,9 @@ LinkDescription link_from_urdf(const urdf::Link& link, const MeshLoader& load_me
     out.com_frame.linear() = inertial_origin.linear() * axes;
   }
   for (const auto& collision : link.collision_array) {
-    if (collision) out.collision.push_back(shape_from_urdf(*collision, link.name, load_mesh));
+    // A capsule's cap spheres are part of the capsule rebuilt from its cylinder.
+    if (!collision || collision->name.rfind(kCapsuleCapPrefix, 0) == 0) continue;
+    out.collision.push_back(shape_from_urdf(*collision, link.name, load_mesh));
   }
   return out;
 }

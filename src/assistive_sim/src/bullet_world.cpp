@@ -25,6 +25,12 @@ World::World(const WorldConfig& config)
       dynamics_(std::make_unique<btMultiBodyDynamicsWorld>(
           dispatcher_.get(), broadphase_.get(), solver_.get(), collision_config_.get())) {
   dynamics_->setGravity(btVector3(0, 0, 0));
+  // One absolute contact threshold (Bullet's gContactBreakingThreshold, 0.02 m) instead of one
+  // relative to each shape's size: contacts then start before a 5 mm particle, which falls up to
+  // ~12 mm per 0.02 s step, reaches the surface (speculative contacts), so it cannot tunnel.
+  dispatcher_->setDispatcherFlags(
+      dispatcher_->getDispatcherFlags() &
+      ~btCollisionDispatcher::CD_USE_RELATIVE_CONTACT_BREAKING_THRESHOLD);
   btContactSolverInfo& info = dynamics_->getSolverInfo();
   info.m_numIterations = config.solver_iterations;
   info.m_erp2 = static_cast<btScalar>(config.contact_erp);

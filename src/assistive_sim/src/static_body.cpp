@@ -39,6 +39,31 @@ void StaticBody::set_link_poses(const std::vector<Eigen::Isometry3d>& poses) {
   }
 }
 
+void StaticBody::set_friction(double friction) {
+  for (auto& object : colliders_) {
+    if (object) object->setFriction(static_cast<btScalar>(friction));
+  }
+}
+
+KinematicBody::KinematicBody(World& world, btCollisionShape* shape, const Eigen::Isometry3d& pose,
+                             int entity, int collision_group, int collision_mask)
+    : world_(world), motion_(to_bullet(pose)) {
+  btRigidBody::btRigidBodyConstructionInfo info(0, &motion_, shape);
+  body_ = std::make_unique<btRigidBody>(info);
+  body_->setCollisionFlags(body_->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+  body_->setActivationState(DISABLE_DEACTIVATION);
+  World::tag(*body_, ColliderTag{entity, 0});
+  world.dynamics().addRigidBody(body_.get(), collision_group, collision_mask);
+}
+
+KinematicBody::~KinematicBody() {
+  world_.dynamics().removeRigidBody(body_.get());
+}
+
+void KinematicBody::move_to(const Eigen::Isometry3d& pose) {
+  motion_.setWorldTransform(to_bullet(pose));
+}
+
 RigidBodyInstance::RigidBodyInstance(World& world, const LinkDescription& link,
                                      btCollisionShape* shape_in_com, const Eigen::Isometry3d& pose,
                                      const Eigen::Vector3d& gravity, int entity,
@@ -56,6 +81,12 @@ RigidBodyInstance::RigidBodyInstance(World& world, const LinkDescription& link,
   world.dynamics().addRigidBody(body_.get(), collision_group, collision_mask);
   body_->setGravity(to_bullet(gravity));
   body_->setActivationState(DISABLE_DEACTIVATION);
+  // Continuous collision: a swept-sphere test when a step moves the body more than its radius.
+  btVector3 centre;
+  btScalar radius = 0;
+  shape_in_com->getBoundingSphere(centre, radius);
+  body_->setCcdMotionThreshold(radius);
+  body_->setCcdSweptSphereRadius(0.9f * radius);
 }
 
 RigidBodyInstance::~RigidBodyInstance() {

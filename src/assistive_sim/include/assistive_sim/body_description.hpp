@@ -79,7 +79,9 @@ using MeshLoader = std::function<std::vector<Eigen::Vector3d>(const std::string&
                                                               const Eigen::Vector3d& scale)>;
 
 /// Parses URDF text. Mesh collisions are loaded with `load_mesh` and turned into one convex hull
-/// each; without a loader a mesh collision throws. Throws std::invalid_argument on bad URDF.
+/// each; without a loader a mesh collision throws. URDF has no capsule: a <cylinder> collision
+/// named "capsule:NAME" becomes a capsule and its <sphere> caps named "capsule_cap:NAME" are
+/// dropped (human_model's convention). Throws std::invalid_argument on bad URDF.
 BodyDescription parse_urdf(const std::string& urdf_text, const MeshLoader& load_mesh = {});
 
 /// Appends `link` to `body`, welded to `parent_link` at `offset` (a fixed joint named

@@ -21,10 +21,32 @@ class StaticBody {
 
   /// Moves every link collider to `poses` (one per link, world frame).
   void set_link_poses(const std::vector<Eigen::Isometry3d>& poses);
+  /// Lateral friction coefficient of every link (Bullet's default is 0.5, as PyBullet's).
+  void set_friction(double friction);
 
  private:
   World& world_;
   std::vector<std::unique_ptr<btCollisionObject>> colliders_;  // (links) or null
+};
+
+/// A single-link collider moved by the caller (Bullet kinematic object): contacts see the velocity
+/// of its last move. The spoon's food-holding proxy follows the robot's spoon link with it.
+class KinematicBody {
+ public:
+  /// `shape` is in the link's URDF frame and must outlive the body.
+  KinematicBody(World& world, btCollisionShape* shape, const Eigen::Isometry3d& pose, int entity,
+                int collision_group, int collision_mask);
+  ~KinematicBody();
+  KinematicBody(const KinematicBody&) = delete;
+  KinematicBody& operator=(const KinematicBody&) = delete;
+
+  /// The pose the body moves to during the next step.
+  void move_to(const Eigen::Isometry3d& pose);
+
+ private:
+  World& world_;
+  btDefaultMotionState motion_;
+  std::unique_ptr<btRigidBody> body_;
 };
 
 /// A free rigid body (single link) under its own gravity: the bowl and food particles.

@@ -1,0 +1,134 @@
+// assistive_sim_rollout: runs episodes of a task with a zero, random or scripted policy and
+// prints one JSON line per episode.
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <random>
+#include <stdexcept>
+#include <string>
+
+#include "assistive_sim/env.hpp"
+#include "assistive_sim/feeding_task.hpp"
+#include "assistive_sim/scripted_feeding_controller.hpp"
+
+namespace {
+
+struct Options {
+  std::string task = "feeding";
+  std::string policy = "zero";
+  int episodes = 1;
+  std::uint64_t seed = 1001;
+  bool terminate_on_success = true;
+};
+
+long parse_integer(const std::string& flag, const std::string& text) {
+  std::size_t used = 0;
+  long value = 0;
+  try {
+    value = std::stol(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size()) {
+    throw std::invalid_argument(flag + " must be an integer (got '" + text + "')");
+  }
+  return value;
+}
+
+Options parse(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string flag = argv[i];
+    if (flag == "--help") {
+      std::cout << "usage: assistive_sim_rollout [--task feeding] [--policy zero|random|scripted]\n"
+                   "       [--episodes N] [--seed S] [--no-terminate-on-success]\n";
+      std::exit(0);
+    }
+    if (flag == "--no-terminate-on-success") {
+      o.terminate_on_success = false;
+      continue;
+    }
+    if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
+    const std::string value = argv[++i];
+    if (flag == "--task") {
+      o.task = value;
+    } else if (flag == "--policy") {
+      if (value != "zero" && value != "random" && value != "scripted") {
+        throw std::invalid_argument("--policy must be zero, random or scripted (got '" + value +
+                                    "')");
+      }
+      o.policy = value;
+    } else if (flag == "--episodes") {
+      const long n = parse_integer(flag, value);
+      if (n <= 0) throw std::invalid_argument("--episodes must be > 0 (got " + value + ")");
+      o.episodes = static_cast<int>(n);
+    } else if (flag == "--seed") {
+      const long s = parse_integer(flag, value);
+      if (s < 0) throw std::invalid_argument("--seed must be >= 0 (got " + value + ")");
+      o.seed = static_cast<std::uint64_t>(s);
+    } else {
+      throw std::invalid_argument("unknown flag '" + flag + "' (see --help)");
+    }
+  }
+  if (o.policy == "scripted" && o.task != "feeding") {
+    throw std::invalid_argument("--policy scripted exists for --task feeding only");
+  }
+  return o;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace assistive_sim;
+  try {
+    const Options o = parse(argc, argv);
+    EnvConfig config;
+    config.terminate_on_success = o.terminate_on_success;
+    std::shared_ptr<const FeedingAssets> feeding;
+    std::unique_ptr<Env> env;
+    if (o.task == "feeding") {
+      feeding = FeedingAssets::load();
+      env = std::make_unique<Env>(std::make_unique<FeedingTask>(feeding), config);
+    } else {
+      env = std::make_unique<Env>(task_factory(o.task)(), config);
+    }
+    std::unique_ptr<ScriptedFeedingController> scripted;
+    if (o.policy == "scripted") scripted = std::make_unique<ScriptedFeedingController>(feeding);
+    StepResult result;
+    for (int e = 0; e < o.episodes; ++e) {
+      const std::uint64_t seed = o.seed + static_cast<std::uint64_t>(e);
+      std::mt19937_64 policy_rng(seed ^ 0x9e3779b97f4a7c15ULL);
+      std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+      Eigen::VectorXd observation = env->reset(seed);
+      if (scripted) scripted->reset();
+      Eigen::VectorXd action = Eigen::VectorXd::Zero(env->action_size());
+      double episode_return = 0.0, max_force = 0.0;
+      int steps = 0;
+      do {
+        if (o.policy == "random") {
+          for (Eigen::Index i = 0; i < action.size(); ++i) action[i] = uniform(policy_rng);
+        } else if (scripted) {
+          action = scripted->act(observation);
+        }
+        env->step(action, result);
+        observation = result.observation;
+        episode_return += result.reward;
+        max_force = std::max(max_force, result.info.force_on_human);
+        ++steps;
+      } while (!result.terminated && !result.truncated);
+      std::printf(
+          "{\"task\": \"%s\", \"policy\": \"%s\", \"episode\": %d, \"seed\": %llu, \"return\": "
+          "%.6f, \"steps\": %d, \"success\": %s, \"food_in_mouth\": %d, \"food_spilled\": %d, "
+          "\"max_force_on_human\": %.6f, \"terminated\": %s, \"truncated\": %s}\n",
+          o.task.c_str(), o.policy.c_str(), e, static_cast<unsigned long long>(seed),
+          episode_return, steps, result.info.success ? "true" : "false", result.info.food_in_mouth,
+          result.info.food_spilled, max_force, result.terminated ? "true" : "false",
+          result.truncated ? "true" : "false");
+      std::fflush(stdout);
+    }
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "error: %s\n", error.what());
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,43 @@
+#pragma once
+// Furniture, dishes and tools as simple documented geometry (boxes, cylinders, spheres), built in
+// code as single-link BodyDescriptions. Sizes follow the reference scene (assistive_gym.md §2.1)
+// where it gives them (table top, food); the rest are ordinary dimensions of the objects.
+#include "assistive_sim/body_description.hpp"
+
+namespace assistive_sim::props {
+
+/// Powered wheelchair in world coordinates (origin on the floor below the seat centre; the person
+/// faces -y): seat top at z 0.48, backrest behind (+y), armrests at x = +-0.27, wheels r 0.17
+/// inside |x| <= 0.3 so the robot mount at x = -0.35 stays clear, footrest at y = -0.45.
+BodyDescription wheelchair();
+
+/// Table of table_tall.urdf: a static top 1.5 x 1 x 0.05 m centred at z = 0.7 (origin on the
+/// floor).
+BodyDescription table();
+
+/// Soup bowl: floor disk r 0.05 m and eight wall panels (height 0.04 m, leaning out 0.3 rad),
+/// 0.1 kg, origin at the bottom centre.
+BodyDescription bowl();
+
+/// The floor: a 30 x 30 x 10 m box with its top at z = 0 (plane.urdf's collision box).
+BodyDescription ground();
+
+/// The spoon, 1 kg: an octagonal bowl (floor apothem 0.014 m; walls 0.02 m high, 6 mm thick,
+/// leaning out 30 deg) on a 15 mm floor plate (thick so falling food cannot tunnel), and a
+/// handle toward the gripper. Frame = the tool base frame welded to the
+/// end effector; with the Feeding mount (tool offset RPY (-0.1, -pi/2, 0) on EE RPY
+/// (pi/2, 0, pi/2)) the bowl opens straight up in the world and its floor top is at the frame
+/// origin, centred at world (0, 0.005, 0) from it, under the spawn points of the food.
+LinkDescription spoon();
+
+/// The spoon's bowl frame in the spoon frame: origin at the centre of the bowl floor, z out of
+/// the bowl (world up at the Feeding start pose), y toward the tip (toward the person).
+Eigen::Isometry3d spoon_bowl_frame();
+
+/// A food or water particle: a sphere of `radius` and `mass` (Assistive Gym: 0.005 m, 1 g).
+LinkDescription particle(double radius, double mass);
+
+/// A body made of one link.
+BodyDescription single_link_body(const std::string& name, LinkDescription link);
+
+}  // namespace assistive_sim::props

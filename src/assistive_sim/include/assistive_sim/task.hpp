@@ -1,0 +1,43 @@
+#pragma once
+// What one assistive task defines: its scene and reset, how an action moves the robot, the
+// observation, the reward (with each term reported) and the success predicate. Env adds the
+// episode bookkeeping (time limit, termination flag, input validation) on top.
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace assistive_sim {
+
+/// One weighted reward term; the terms of a step sum to its reward.
+struct RewardTerm {
+  const char* name = "";
+  double value = 0.0;
+};
+
+/// Task measures reported with every step.
+struct StepInfo {
+  bool success = false;         // the task's success predicate (monotone within an episode)
+  int food_in_mouth = 0;        // particles delivered to the mouth so far this episode
+  int food_spilled = 0;         // particles spilled so far this episode
+  double force_on_human = 0.0;  // N, contact normal force of robot and tool on the human
+  std::vector<RewardTerm> reward_terms;  // weighted terms of this step's reward
+
+  double term(const std::string& name) const;  // throws std::invalid_argument if absent
+};
+
+class Task {
+ public:
+  virtual ~Task() = default;
+  virtual const std::string& name() const = 0;
+  virtual int observation_size() const = 0;
+  virtual int action_size() const = 0;
+  /// Starts an episode drawn from `seed` alone; writes the first observation.
+  virtual void reset(std::uint64_t seed, Eigen::VectorXd& observation) = 0;
+  /// One control step with a finite action of action_size() entries (not yet clipped); writes the
+  /// observation and info, returns the reward.
+  virtual double step(const Eigen::VectorXd& action, Eigen::VectorXd& observation,
+                      StepInfo& info) = 0;
+};
+
+}  // namespace assistive_sim

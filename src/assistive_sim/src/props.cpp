@@ -1,0 +1,143 @@
+#include "assistive_sim/props.hpp"
+
+#include <cmath>
+
+namespace assistive_sim::props {
+namespace {
+
+Eigen::Isometry3d at(double x, double y, double z) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(x, y, z);
+  return t;
+}
+
+Eigen::Isometry3d at(const Eigen::Vector3d& p, const Eigen::Matrix3d& r) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = p;
+  t.linear() = r;
+  return t;
+}
+
+/// Principal inertia of a solid box of `mass` and full extents `size`.
+Eigen::Vector3d box_inertia(double mass, const Eigen::Vector3d& size) {
+  const Eigen::Vector3d s2 = size.cwiseProduct(size);
+  return mass / 12.0 * Eigen::Vector3d(s2.y() + s2.z(), s2.x() + s2.z(), s2.x() + s2.y());
+}
+
+/// Eight wall panels around a regular octagon of inner apothem `apothem` at the floor (z = 0 of
+/// `frame`), leaning outward by `lean` rad from the vertical, `height` high.
+void add_octagon_walls(double apothem, double height, double thickness, double lean,
+                       const Eigen::Isometry3d& frame, std::vector<Shape>& shapes) {
+  const double top_apothem = apothem + height * std::tan(lean);
+  const double side = 2.0 * (top_apothem + thickness) * std::tan(M_PI / 8.0);
+  const double length = height / std::cos(lean);
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Matrix3d around =
+        Eigen::AngleAxisd(k * M_PI / 4.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Matrix3d tilt =
+        Eigen::AngleAxisd(lean, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    // Middle of the panel's inner face, then half a thickness along its outward normal.
+    const Eigen::Vector3d inner_middle(0.5 * (apothem + top_apothem), 0, 0.5 * height);
+    const Eigen::Vector3d centre =
+        inner_middle + 0.5 * thickness * (tilt * Eigen::Vector3d::UnitX());
+    shapes.push_back(Shape::box(Eigen::Vector3d(thickness, side, length),
+                                frame * at(around * centre, around * tilt)));
+  }
+}
+
+LinkDescription static_link(const std::string& name) {
+  LinkDescription link;
+  link.name = name;
+  return link;
+}
+
+}  // namespace
+
+BodyDescription single_link_body(const std::string& name, LinkDescription link) {
+  BodyDescription body;
+  body.name = name;
+  body.links.push_back(std::move(link));
+  return body;
+}
+
+BodyDescription wheelchair() {
+  LinkDescription link = static_link("wheelchair");
+  auto& s = link.collision;
+  s.push_back(Shape::box(Eigen::Vector3d(0.5, 0.45, 0.07), at(0, 0.025, 0.445)));   // seat
+  s.push_back(Shape::box(Eigen::Vector3d(0.5, 0.06, 0.6), at(0, 0.22, 0.78)));      // backrest
+  s.push_back(Shape::box(Eigen::Vector3d(0.05, 0.4, 0.04), at(-0.27, 0.0, 0.68)));  // armrests
+  s.push_back(Shape::box(Eigen::Vector3d(0.05, 0.4, 0.04), at(0.27, 0.0, 0.68)));
+  s.push_back(Shape::box(Eigen::Vector3d(0.5, 0.6, 0.12), at(0, 0.0, 0.3)));  // frame, battery
+  const Eigen::Matrix3d axis_x =
+      Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  for (double x : {-0.28, 0.28}) {
+    for (double y : {-0.2, 0.2}) {
+      s.push_back(Shape::cylinder(0.17, 0.04, at(Eigen::Vector3d(x, y, 0.17), axis_x)));
+    }
+  }
+  s.push_back(Shape::box(Eigen::Vector3d(0.4, 0.15, 0.03), at(0, -0.45, 0.1)));  // footrest
+  return single_link_body("wheelchair", std::move(link));
+}
+
+BodyDescription table() {
+  LinkDescription link = static_link("table");
+  link.collision.push_back(Shape::box(Eigen::Vector3d(1.5, 1.0, 0.05), at(0, 0, 0.7)));
+  return single_link_body("table", std::move(link));
+}
+
+BodyDescription bowl() {
+  LinkDescription link = static_link("bowl");
+  link.mass = 0.1;  // dinnerware/bowl.urdf
+  link.com_frame = at(0, 0, 0.01);
+  link.principal_inertia = box_inertia(link.mass, Eigen::Vector3d(0.12, 0.12, 0.04));
+  link.collision.push_back(Shape::cylinder(0.05, 0.01, at(0, 0, 0.005)));
+  add_octagon_walls(0.05, 0.04, 0.004, 0.3, at(0, 0, 0), link.collision);
+  return single_link_body("bowl", std::move(link));
+}
+
+BodyDescription ground() {
+  LinkDescription link = static_link("ground");
+  link.collision.push_back(Shape::box(Eigen::Vector3d(30, 30, 10), at(0, 0, -5)));
+  return single_link_body("ground", std::move(link));
+}
+
+Eigen::Isometry3d spoon_bowl_frame() {
+  // World-aligned at the Feeding start pose: its z (up) is the spoon frame's y rotated by the
+  // mount's -0.1 rad roll, its y (toward the person) the spoon frame's -z.
+  return at(Eigen::Vector3d::Zero(),
+            Eigen::AngleAxisd(-M_PI / 2 + 0.1, Eigen::Vector3d::UnitX()).toRotationMatrix()) *
+         at(0, 0.005, 0);
+}
+
+LinkDescription spoon() {
+  LinkDescription link;
+  link.name = "spoon";
+  link.mass = 1.0;  // Assistive Gym feeding.py tool mass
+  const Eigen::Isometry3d bowl_centre = spoon_bowl_frame();
+  // Thick floor and walls: a 5 mm sphere falls up to ~12 mm per 0.02 s step and must not tunnel.
+  // Walls lean outward by 30 deg, so food that rolls aside runs back to the middle.
+  const double apothem = 0.014, wall = 0.006, height = 0.02, floor = 0.015;
+  link.collision.push_back(
+      Shape::box(Eigen::Vector3d(2 * (apothem + wall), 2 * (apothem + wall), floor),
+                 bowl_centre * at(0, 0, -0.5 * floor)));
+  add_octagon_walls(apothem, height, wall, M_PI / 6, bowl_centre, link.collision);
+  // Handle: from the back wall toward the gripper (world -y at the start pose).
+  link.collision.push_back(
+      Shape::box(Eigen::Vector3d(0.012, 0.08, 0.004), bowl_centre * at(0, -0.068, 0.004)));
+  link.com_frame = bowl_centre * at(0, -0.03, 0.004);
+  link.com_frame.linear() = Eigen::Matrix3d::Identity();
+  link.principal_inertia = box_inertia(link.mass, Eigen::Vector3d(0.046, 0.12, 0.02));
+  return link;
+}
+
+LinkDescription particle(double radius, double mass) {
+  LinkDescription link;
+  link.name = "particle";
+  link.mass = mass;
+  const double i = 0.4 * mass * radius * radius;  // solid sphere
+  link.principal_inertia = Eigen::Vector3d::Constant(i);
+  link.collision.push_back(Shape::sphere(radius, Eigen::Isometry3d::Identity()));
+  return link;
+}
+
+}  // namespace assistive_sim::props

@@ -1,0 +1,23 @@
+#include "assistive_sim/task_registry.hpp"
+
+#include <stdexcept>
+
+#include "assistive_sim/feeding_task.hpp"
+
+namespace assistive_sim {
+
+std::vector<std::string> registered_tasks() {
+  return {"feeding"};
+}
+
+TaskFactory task_factory(const std::string& name) {
+  if (name == "feeding") {
+    std::shared_ptr<const FeedingAssets> assets = FeedingAssets::load();
+    return [assets] { return std::make_unique<FeedingTask>(assets); };
+  }
+  std::string known;
+  for (const std::string& task : registered_tasks()) known += (known.empty() ? "" : ", ") + task;
+  throw std::invalid_argument("unknown task '" + name + "' (registered: " + known + ")");
+}
+
+}  // namespace assistive_sim
