@@ -15,21 +15,26 @@ add_library(nn_core
   src/activations.cpp
   src/adam.cpp
   src/arithmetic.cpp
+  src/attention.cpp
   src/autograd.cpp
   src/buffer.cpp
   src/clip_grad.cpp
   src/dependency_check.cpp
   src/distributions.cpp
+  src/dropout.cpp
   src/elementwise.cpp
+  src/embedding.cpp
   src/ema.cpp
   src/gemm_config.cpp
   src/generator.cpp
   src/init.cpp
+  src/layer_norm.cpp
   src/linear.cpp
   src/loss.cpp
   src/lr_schedule.cpp
   src/matmul.cpp
   src/module.cpp
+  src/multihead_attention.cpp
   src/optimizer.cpp
   src/reduction.cpp
   src/safetensors.cpp
@@ -37,8 +42,10 @@ add_library(nn_core
   src/sgd.cpp
   src/shape.cpp
   src/small_gemv.cpp
+  src/softmax.cpp
   src/shape_ops.cpp
   src/tensor.cpp
+  src/transformer.cpp
 )
 add_library(nn_core::nn_core ALIAS nn_core)
 target_compile_options(nn_core PRIVATE -Wall -Wextra -Wpedantic)
@@ -83,14 +90,18 @@ if(BUILD_TESTING)
   add_executable(test_nn_core
     test/gradcheck.cpp
     test/test_arithmetic.cpp
+    test/test_attention.cpp
     test/test_autograd.cpp
     test/test_clip_grad.cpp
     test/test_dependency_check.cpp
     test/test_distributions.cpp
+    test/test_dropout.cpp
     test/test_elementwise.cpp
+    test/test_embedding.cpp
     test/test_ema.cpp
     test/test_generator.cpp
     test/test_init.cpp
+    test/test_layer_norm.cpp
     test/test_learning.cpp
     test/test_lr_schedule.cpp
     test/test_matmul.cpp
@@ -100,6 +111,8 @@ if(BUILD_TESTING)
     test/test_safetensors.cpp
     test/test_shape.cpp
     test/test_shape_ops.cpp
+    test/test_softmax.cpp
+    test/test_transformer.cpp
   )
   target_compile_options(test_nn_core PRIVATE -Wall -Wextra -Wpedantic)
   target_compile_definitions(test_nn_core PRIVATE

@@ -2,6 +2,7 @@
 
 #include <Eigen/QR>
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace nn_core::init {
@@ -34,6 +35,18 @@ void orthogonal_(Tensor& tensor, float gain, Generator& generator) {
       out[i * cols + j] = static_cast<float>(gain * v);
     }
   }
+}
+
+void xavier_uniform_(Tensor& tensor, float gain, Generator& generator) {
+  if (!tensor.defined() || tensor.dim() < 2) {
+    throw std::invalid_argument("init::xavier_uniform_: needs a tensor of rank >= 2, got " +
+                                (tensor.defined() ? tensor.shape().str() : std::string("none")));
+  }
+  const int64_t receptive = tensor.numel() / (tensor.size(0) * tensor.size(1));
+  const double fan_in = static_cast<double>(tensor.size(1) * receptive);
+  const double fan_out = static_cast<double>(tensor.size(0) * receptive);
+  const float bound = static_cast<float>(gain * std::sqrt(6.0 / (fan_in + fan_out)));
+  uniform_(tensor, -bound, bound, generator);
 }
 
 void normal_(Tensor& tensor, float mean, float std, Generator& generator) {

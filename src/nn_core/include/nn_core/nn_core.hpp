@@ -10,10 +10,13 @@
 
 // ---- Ops ----------------------------------------------------------------------------------------
 #include "nn_core/arithmetic.hpp"
+#include "nn_core/attention.hpp"
 #include "nn_core/elementwise.hpp"
+#include "nn_core/embedding.hpp"
 #include "nn_core/matmul.hpp"
 #include "nn_core/reduction.hpp"
 #include "nn_core/shape_ops.hpp"
+#include "nn_core/softmax.hpp"
 
 // ---- Losses and distributions ------------------------------------------------------------------
 #include "nn_core/distributions.hpp"
@@ -21,10 +24,14 @@
 
 // ---- Modules ------------------------------------------------------------------------------------
 #include "nn_core/activations.hpp"
+#include "nn_core/dropout.hpp"
 #include "nn_core/init.hpp"
+#include "nn_core/layer_norm.hpp"
 #include "nn_core/linear.hpp"
 #include "nn_core/module.hpp"
+#include "nn_core/multihead_attention.hpp"
 #include "nn_core/sequential.hpp"
+#include "nn_core/transformer.hpp"
 
 // ---- Optimisation -------------------------------------------------------------------------------
 #include "nn_core/adam.hpp"
