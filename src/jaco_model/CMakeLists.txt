@@ -89,6 +89,7 @@ if(BUILD_TESTING)
     test/test_forward_kinematics.cpp
     test/test_inverse_kinematics.cpp
     test/test_jaco.cpp
+    test/test_jaco_model_generate_meshes.cpp
     test/test_jacobian.cpp
     test/test_manipulability.cpp
     test/test_mesh.cpp
@@ -98,5 +99,8 @@ if(BUILD_TESTING)
   )
   target_link_libraries(test_jaco_model PRIVATE jaco_model GTest::gtest_main GTest::gmock)
   target_compile_options(test_jaco_model PRIVATE ${JACO_MODEL_WARNINGS})
+  target_compile_definitions(test_jaco_model PRIVATE
+    JACO_MODEL_GENERATOR="$<TARGET_FILE:jaco_model_generate_meshes>")
+  add_dependencies(test_jaco_model jaco_model_generate_meshes)
   gtest_discover_tests(test_jaco_model DISCOVERY_TIMEOUT 60)
 endif()

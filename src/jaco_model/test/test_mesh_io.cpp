@@ -12,18 +12,16 @@
 namespace {
 
 namespace fs = std::filesystem;
+using jaco_model::test_support::TemporaryPath;
 using testing::HasSubstr;
 using testing::ThrowsMessage;
-
-std::string temporary_path(const std::string& name) {
-  return (fs::temp_directory_path() / name).string();
-}
 
 TEST(MeshIo, WrittenObjLoadsBackWithItsPartsAndScale) {
   jaco_model::Mesh mesh;
   mesh.append(jaco_model::make_box(Eigen::Vector3d(0, 0, 0.5), Eigen::Vector3d(1, 2, 1)), "block");
   mesh.append(jaco_model::make_cylinder({0, 0, 1}, {0, 0, 2}, 0.25, 16), "post");
-  const std::string path = temporary_path("jaco_model_round_trip.obj");
+  const TemporaryPath file("round_trip.obj");
+  const std::string& path = file.str();
   jaco_model::write_obj(mesh, path, "round trip\nsecond comment line");
   EXPECT_FALSE(fs::exists(path + ".tmp"));
 
@@ -40,7 +38,8 @@ TEST(MeshIo, WrittenObjLoadsBackWithItsPartsAndScale) {
 }
 
 TEST(MeshIo, MirroringScaleKeepsTrianglesFacingOutwards) {
-  const std::string path = temporary_path("jaco_model_mirror.obj");
+  const TemporaryPath file("mirror.obj");
+  const std::string& path = file.str();
   jaco_model::write_obj(jaco_model::make_box(Eigen::Vector3d(1, 1, 1), Eigen::Vector3d::Ones()),
                         path, "mirror");
   const jaco_model::Mesh mirrored = jaco_model::load_mesh(path, Eigen::Vector3d(-1, 1, 1));
@@ -59,7 +58,8 @@ TEST(MeshIo, MissingFileNamesTheFile) {
 }
 
 TEST(MeshIo, FileAssimpCannotReadNamesTheFileAndAssimpsReason) {
-  const std::string path = temporary_path("jaco_model_not_a_mesh.stl");
+  const TemporaryPath file("not_a_mesh.stl");
+  const std::string& path = file.str();
   std::ofstream(path) << "solid broken\n facet normal 0 0 1\n outer loop\n vertex 0 0\n";
   EXPECT_THAT([&] { jaco_model::load_mesh(path); },
               ThrowsMessage<std::invalid_argument>(
@@ -67,14 +67,16 @@ TEST(MeshIo, FileAssimpCannotReadNamesTheFileAndAssimpsReason) {
 }
 
 TEST(MeshIo, MeshWithoutTrianglesIsRejected) {
-  const std::string path = temporary_path("jaco_model_points.obj");
+  const TemporaryPath file("points.obj");
+  const std::string& path = file.str();
   std::ofstream(path) << "v 0 0 0\nv 1 0 0\nl 1 2\n";
   EXPECT_THAT([&] { jaco_model::load_mesh(path); },
               ThrowsMessage<std::invalid_argument>(HasSubstr(path)));
 }
 
 TEST(MeshIo, BadScaleIsRejected) {
-  const std::string path = temporary_path("jaco_model_scale.obj");
+  const TemporaryPath file("scale.obj");
+  const std::string& path = file.str();
   jaco_model::write_obj(jaco_model::make_box(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones()),
                         path, "scale");
   EXPECT_THAT([&] { jaco_model::load_mesh(path, Eigen::Vector3d(1, 0, 1)); },

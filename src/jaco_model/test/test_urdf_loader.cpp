@@ -135,14 +135,10 @@ TEST(UrdfLoader, SupportListsTheMovableJointsFromTheRoot) {
   EXPECT_TRUE(model.links[model.link_id("j2s7s300_link_base")].support.empty());
 }
 
-std::string write_temporary(const std::string& name, const std::string& text) {
-  const std::filesystem::path path = std::filesystem::temp_directory_path() / name;
-  std::ofstream(path) << text;
-  return path.string();
-}
-
 TEST(UrdfLoader, TextThatIsNotUrdfNamesTheFileAndTheProblem) {
-  const std::string path = write_temporary("jaco_model_broken.urdf", "<robot name='r'><link");
+  const jaco_model::test_support::TemporaryPath file("broken.urdf");
+  const std::string& path = file.str();
+  std::ofstream(path) << "<robot name='r'><link";
   EXPECT_THAT([&] { jaco_model::load_model(path); },
               ThrowsMessage<std::invalid_argument>(
                   testing::AllOf(HasSubstr(path), HasSubstr("does not parse"))));
