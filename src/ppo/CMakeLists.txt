@@ -13,7 +13,6 @@ find_package(yaml-cpp REQUIRED)
 
 add_library(ppo
   src/actor_critic.cpp
-  src/allocator_tuning.cpp
   src/bundled_envs.cpp
   src/checkpoint.cpp
   src/config.cpp
@@ -22,7 +21,6 @@ add_library(ppo
   src/episode_recorder.cpp
   src/evaluate.cpp
   src/gae.cpp
-  src/gaussian.cpp
   src/metadata_codec.cpp
   src/observation_normalizer.cpp
   src/pendulum.cpp
@@ -89,7 +87,6 @@ if(BUILD_TESTING)
     test/test_dependency_check.cpp
     test/test_evaluate.cpp
     test/test_gae.cpp
-    test/test_gaussian.cpp
     test/test_normalizers.cpp
     test/test_pendulum.cpp
     test/test_point_reach.cpp

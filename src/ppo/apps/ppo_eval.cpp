@@ -5,7 +5,6 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "ppo/allocator_tuning.hpp"
 #include "ppo/bundled_envs.hpp"
 #include "ppo/evaluate.hpp"
 #include "ppo/policy.hpp"
@@ -27,7 +26,6 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--threads", threads, "threads stepping the envs")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
-  ppo::keep_freed_memory_for_reuse();
 
   try {
     ppo::Policy policy = ppo::Policy::load(policy_path);

@@ -8,7 +8,6 @@
 #include <optional>
 #include <stdexcept>
 
-#include "ppo/allocator_tuning.hpp"
 #include "ppo/bundled_envs.hpp"
 #include "ppo/config.hpp"
 #include "ppo/trainer.hpp"
@@ -49,7 +48,6 @@ int main(int argc, char** argv) {
   bool help_config = false;
   app.add_flag("--help-config", help_config, "list the config fields and exit");
   CLI11_PARSE(app, argc, argv);
-  ppo::keep_freed_memory_for_reuse();
 
   if (help_config) {
     for (const auto& [name, help] : ppo::config_field_help())

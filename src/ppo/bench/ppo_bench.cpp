@@ -13,7 +13,6 @@
 #include <limits>
 #include <vector>
 
-#include "ppo/allocator_tuning.hpp"
 #include "ppo/bundled_envs.hpp"
 #include "ppo/config.hpp"
 #include "ppo/evaluate.hpp"
@@ -58,7 +57,6 @@ int main(int argc, char** argv) {
   app.add_option("--eval-episodes", eval_episodes, "episodes per evaluation")
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
-  ppo::keep_freed_memory_for_reuse();
 
   try {
     const ppo::Config base = ppo::load_config(config_path);

@@ -51,7 +51,7 @@ ActorCritic::ActorCritic(const ActorCriticOptions& options, std::uint64_t seed)
   critic_ = register_module("critic", make_network(options.obs_dim, 1, options.critic_hidden,
                                                    options.activation, 1.0f, generator));
   log_std_ = register_parameter("log_std",
-                                nn_core::Tensor::full(nn_core::Shape({1, options.act_dim}),
+                                nn_core::Tensor::full(nn_core::Shape({options.act_dim}),
                                                       static_cast<float>(options.log_std_init)));
 }
 

@@ -1,7 +1,7 @@
 #include "ppo/policy.hpp"
 
-#include <cmath>
 #include <nn_core/autograd.hpp>
+#include <nn_core/distributions.hpp>
 #include <nn_core/safetensors.hpp>
 #include <stdexcept>
 
@@ -33,12 +33,11 @@ void Policy::act(const float* raw_observations, std::size_t rows, ActionMode mod
   nn_core::NoGradGuard no_grad;
   const nn_core::Tensor mean = network_->action_mean(nn_core::Tensor::from_vector(
       nn_core::Shape({static_cast<std::int64_t>(rows), this->obs_dim()}), normalized_));
-  actions.assign(mean.data(), mean.data() + rows * act_dim);
-  if (mode == ActionMode::kDeterministic) return;
-  const float* log_std = network_->log_std().data();
-  for (std::size_t r = 0; r < rows; ++r)
-    for (std::size_t i = 0; i < act_dim; ++i)
-      actions[r * act_dim + i] += std::exp(log_std[i]) * generator.normal();
+  const nn_core::Tensor action =
+      mode == ActionMode::kDeterministic
+          ? mean
+          : nn_core::DiagGaussian(mean, network_->log_std()).sample(generator);
+  actions.assign(action.data(), action.data() + rows * act_dim);
 }
 
 void Policy::write_to(nn_core::Checkpoint& checkpoint) const {

@@ -6,11 +6,12 @@
 #include <nn_core/arithmetic.hpp>
 #include <nn_core/autograd.hpp>
 #include <nn_core/clip_grad.hpp>
+#include <nn_core/distributions.hpp>
+#include <nn_core/lr_schedule.hpp>
 #include <nn_core/shape_ops.hpp>
 #include <numeric>
 
 #include "ppo/gae.hpp"
-#include "ppo/gaussian.hpp"
 #include "ppo/ppo_loss.hpp"
 #include "ppo/seeding.hpp"
 
@@ -124,6 +125,7 @@ void Trainer::train_until(std::int64_t until_iteration) {
   const auto minibatch_size = static_cast<std::size_t>(config_.minibatch_size());
   const PpoLossOptions loss_options{config_.clip_coef, config_.clip_vloss, config_.ent_coef,
                                     config_.vf_coef, config_.norm_adv};
+  const nn_core::LinearDecaySchedule anneal(config_.num_iterations());
   std::vector<std::int64_t> b_inds(batch_size);
   MinibatchTargets mb;
 
@@ -131,10 +133,7 @@ void Trainer::train_until(std::int64_t until_iteration) {
     const std::int64_t iteration = iteration_ + 1;
     nn_core::Generator generator(
         mix_seed(stream_seed(config_.seed, SeedStream::kIteration), iteration));
-    if (config_.anneal_lr) {
-      const double frac = 1.0 - static_cast<double>(iteration - 1) / config_.num_iterations();
-      optimizer_.set_lr(frac * config_.learning_rate);
-    }
+    if (config_.anneal_lr) anneal.apply(optimizer_, iteration - 1);
 
     // Rollout: num_steps x num_envs transitions with the current policy.
     EpisodeTally tally;
@@ -159,12 +158,11 @@ void Trainer::train_until(std::int64_t until_iteration) {
         gather(buffer_.returns, b_inds, start, end, mb.returns);
         gather(buffer_.values, b_inds, start, end, mb.old_values);
 
-        const nn_core::Tensor new_log_probs =
-            gaussian_log_prob(mb_actions, agent.action_mean(mb_obs), agent.log_std());
+        const nn_core::DiagGaussian pi(agent.action_mean(mb_obs), agent.log_std());
+        const nn_core::Tensor new_log_probs = pi.log_prob(mb_actions);
         const nn_core::Tensor new_values =
             nn_core::reshape(agent.value(mb_obs), {static_cast<std::int64_t>(end - start)});
-        const nn_core::Tensor entropy = gaussian_entropy(agent.log_std());
-        last = ppo_loss(new_log_probs, new_values, entropy, mb, loss_options);
+        last = ppo_loss(new_log_probs, new_values, pi.entropy(), mb, loss_options);
         const double loss = last.total.item();
         if (!std::isfinite(loss))
           throw Diverged(iteration, loss,
@@ -222,9 +220,7 @@ void Trainer::collect_rollout(nn_core::Generator& generator, EpisodeTally& tally
   const std::size_t act_dim = envs_.act_dim();
   const auto envs_shape =
       nn_core::Shape({static_cast<std::int64_t>(num_envs), static_cast<std::int64_t>(obs_dim)});
-  std::vector<float> std_dev(act_dim);
-  for (std::size_t i = 0; i < act_dim; ++i) std_dev[i] = std::exp(agent.log_std().data()[i]);
-  std::vector<float> actions(num_envs * act_dim), noise(act_dim), scaled_rewards;
+  std::vector<float> actions, scaled_rewards;
   std::vector<double> raw_rewards(num_envs);
   std::vector<unsigned char> ended(num_envs);
   std::vector<float> final_obs;
@@ -233,18 +229,16 @@ void Trainer::collect_rollout(nn_core::Generator& generator, EpisodeTally& tally
     const std::size_t row = step * num_envs;
     std::copy(next_obs_.begin(), next_obs_.end(), buffer_.observations.begin() + row * obs_dim);
     const nn_core::Tensor obs = nn_core::Tensor::from_vector(envs_shape, next_obs_);
-    const nn_core::Tensor mean = agent.action_mean(obs);
+    const nn_core::DiagGaussian pi(agent.action_mean(obs), agent.log_std());
+    const nn_core::Tensor action = pi.sample(generator);
+    const nn_core::Tensor log_prob = pi.log_prob(action);
     const nn_core::Tensor value = agent.value(obs);
     for (std::size_t e = 0; e < num_envs; ++e) {
       buffer_.values[row + e] = value.data()[e];
       if (step > 0 && !ended[e]) buffer_.next_values[row - num_envs + e] = value.data()[e];
-      for (std::size_t i = 0; i < act_dim; ++i) {
-        noise[i] = generator.normal();
-        actions[e * act_dim + i] = mean.data()[e * act_dim + i] + std_dev[i] * noise[i];
-      }
-      buffer_.log_probs[row + e] = static_cast<float>(
-          gaussian_log_prob_of_noise(noise.data(), agent.log_std().data(), act_dim));
+      buffer_.log_probs[row + e] = log_prob.data()[e];
     }
+    actions.assign(action.data(), action.data() + num_envs * act_dim);
     std::copy(actions.begin(), actions.end(), buffer_.actions.begin() + row * act_dim);
 
     envs_.step(actions);

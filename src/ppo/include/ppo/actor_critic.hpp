@@ -1,7 +1,8 @@
 #pragma once
 // Separate actor and critic MLPs and a state-independent log-std, initialised as CleanRL and SB3
 // do: orthogonal weights with gain sqrt(2) in hidden layers, 0.01 in the mean head, 1 in the
-// value head, zero biases, log-std at log_std_init.
+// value head, zero biases, log-std at log_std_init. The policy is
+// nn_core::DiagGaussian(action_mean(obs), log_std()).
 #include <cstdint>
 #include <memory>
 #include <nn_core/module.hpp>
@@ -39,7 +40,7 @@ class ActorCritic : public nn_core::Module {
   }
   /// (B, obs_dim) -> (B, 1) state value.
   nn_core::Tensor value(const nn_core::Tensor& observations) { return (*critic_)(observations); }
-  /// (1, act_dim) log standard deviation of the Gaussian policy.
+  /// (act_dim) state-independent log standard deviation of the Gaussian policy.
   const nn_core::Tensor& log_std() const { return log_std_; }
 
  private:

@@ -16,7 +16,6 @@
 
 // ---- Normalisation, GAE and the loss ------------------------------------------------------------
 #include "ppo/gae.hpp"
-#include "ppo/gaussian.hpp"
 #include "ppo/observation_normalizer.hpp"
 #include "ppo/ppo_loss.hpp"
 #include "ppo/reward_scaler.hpp"
@@ -29,7 +28,6 @@
 #include "ppo/policy.hpp"
 
 // ---- Training -----------------------------------------------------------------------------------
-#include "ppo/allocator_tuning.hpp"
 #include "ppo/config.hpp"
 #include "ppo/seeding.hpp"
 #include "ppo/trainer.hpp"
