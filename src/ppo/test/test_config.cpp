@@ -93,3 +93,12 @@ TEST(Config, HelpListsEveryField) {
   EXPECT_EQ(help.size(), 29u);
   EXPECT_EQ(help.front().first, "env");
 }
+
+TEST(Config, ShippedPresetsLoad) {
+  for (const char* name : {"pendulum.yaml", "point_reach.yaml", "assistive_gym_rllib.yaml"})
+    EXPECT_NO_THROW(ppo::load_config(std::string(PPO_CONFIG_DIR) + "/" + name)) << name;
+  const ppo::Config rllib =
+      ppo::load_config(std::string(PPO_CONFIG_DIR) + "/assistive_gym_rllib.yaml");
+  EXPECT_EQ(rllib.batch_size(), 19200);
+  EXPECT_EQ(rllib.minibatch_size(), 128);
+}
