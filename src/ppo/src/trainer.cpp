@@ -93,6 +93,10 @@ Trainer::Trainer(const Config& config, const EnvFactory& make_env)
       next_obs_(envs_.num_envs() * envs_.obs_dim()) {}
 
 void Trainer::set_trajectory_hook(TrajectoryHook hook) {
+  if (started_)
+    throw std::logic_error(
+        "Trainer::set_trajectory_hook: set it before train() or load_checkpoint(), so that "
+        "every recorded episode is complete");
   envs_.set_trajectory_hook(std::move(hook));
 }
 

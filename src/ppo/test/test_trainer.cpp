@@ -202,3 +202,10 @@ TEST(Trainer, NanLossIsReportedAsDivergedWithTheIteration) {
     EXPECT_THAT(e.what(), testing::HasSubstr("iteration 1"));
   }
 }
+
+TEST(Trainer, TrajectoryHookMustBeSetBeforeTrainingStarts) {
+  const ppo::Config config = tiny_config();
+  ppo::Trainer trainer(config, ppo::bundled_env_factory(config.env));
+  trainer.train_until(1);
+  EXPECT_THROW(trainer.set_trajectory_hook([](const ppo::Trajectory&) {}), std::logic_error);
+}

@@ -34,7 +34,8 @@ class Trainer {
   /// Validates the config, builds config.num_envs envs with make_env and fresh networks.
   Trainer(const Config& config, const EnvFactory& make_env);
 
-  /// Receives every finished training episode; set it before train() or load_checkpoint().
+  /// Receives every finished training episode. Throws std::logic_error once training has
+  /// started (after train() or load_checkpoint()), when episodes in progress are not recorded.
   void set_trajectory_hook(TrajectoryHook hook);
   /// Called after every update with its statistics (logging, checkpoints, early stopping).
   void set_update_callback(std::function<void(const UpdateStats&)> callback);
