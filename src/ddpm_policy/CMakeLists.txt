@@ -12,15 +12,18 @@ find_package(nn_core CONFIG REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 
 add_library(ddpm_policy
+  src/checkpoint.cpp
   src/config.cpp
   src/config_fields.cpp
   src/diffusion_planner.cpp
+  src/diffusion_transformer.cpp
   src/executor.cpp
   src/hdf5_trajectories.cpp
   src/noise_schedule.cpp
   src/normalizer.cpp
   src/random.cpp
   src/sampler.cpp
+  src/training.cpp
   src/trajectory.cpp
   src/window_dataset.cpp
 )
@@ -32,8 +35,17 @@ target_include_directories(ddpm_policy PUBLIC
 target_link_libraries(ddpm_policy PUBLIC nn_core::nn_core PRIVATE hdf5::hdf5)
 set_target_properties(ddpm_policy PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+find_package(CLI11 CONFIG REQUIRED)
+add_executable(ddpm_train apps/ddpm_train.cpp)
+target_link_libraries(ddpm_train PRIVATE ddpm_policy CLI11::CLI11)
+target_compile_options(ddpm_train PRIVATE -Wall -Wextra -Wpedantic)
+add_executable(ddpm_bench bench/ddpm_bench.cpp)
+target_link_libraries(ddpm_bench PRIVATE ddpm_policy)
+target_compile_options(ddpm_bench PRIVATE -Wall -Wextra -Wpedantic)
+
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+install(TARGETS ddpm_train ddpm_bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS ddpm_policy EXPORT ddpm_policyTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -55,14 +67,18 @@ if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_executable(test_ddpm_policy
+    test/test_checkpoint.cpp
     test/test_config.cpp
     test/test_config_fields.cpp
     test/test_diffusion_planner.cpp
+    test/test_diffusion_transformer.cpp
     test/test_executor.cpp
     test/test_hdf5_trajectories.cpp
+    test/test_learning.cpp
     test/test_noise_schedule.cpp
     test/test_normalizer.cpp
     test/test_sampler.cpp
+    test/test_training.cpp
     test/test_window_dataset.cpp
   )
   target_link_libraries(test_ddpm_policy PRIVATE ddpm_policy hdf5::hdf5 GTest::gtest_main

@@ -54,7 +54,7 @@ void Config::validate(const std::string& where) const {
   require(weight_decay >= 0.0f, where, "weight_decay", ">= 0", weight_decay);
   require(warmup_steps >= 0, where, "warmup_steps", ">= 0", warmup_steps);
   require(batch_size >= 1, where, "batch_size", ">= 1", batch_size);
-  require(epochs >= 0, where, "epochs", ">= 0", epochs);
+  require(epochs >= 1, where, "epochs", ">= 1", epochs);
   require(ema_power > 0.0f, where, "ema_power", "> 0", ema_power);
   require(ema_inv_gamma > 0.0f, where, "ema_inv_gamma", "> 0", ema_inv_gamma);
   require(ema_min_decay >= 0.0f && ema_min_decay <= 1.0f, where, "ema_min_decay", "in [0, 1]",

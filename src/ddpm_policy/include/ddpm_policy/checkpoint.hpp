@@ -1,0 +1,43 @@
+#pragma once
+// One safetensors file holds a whole training state: config (metadata), normalisers, model and
+// EMA weights, optimiser moments and the epoch/step reached. The policy uses the EMA weights.
+//
+// Tensor names: "model.<param>", "ema.<param>", "optimizer.<state>",
+// "normalizer.{obs,action}.{scale,offset}". Metadata: "format", "config.<field>",
+// "train.epoch", "train.step", "optimizer.<entry>".
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "ddpm_policy/config.hpp"
+#include "ddpm_policy/diffusion_transformer.hpp"
+#include "ddpm_policy/executor.hpp"
+#include "ddpm_policy/normalizer.hpp"
+#include "nn_core/nn_core.hpp"
+
+namespace ddpm_policy {
+
+/// Everything a checkpoint stores.
+struct TrainingState {
+  Config config;
+  PolicyNormalizer normalizer;
+  std::shared_ptr<DiffusionTransformer> model;
+  std::shared_ptr<DiffusionTransformer> ema_model;
+  nn_core::Checkpoint optimizer_state;  ///< Optimizer::state_dict(); may be empty
+  int epoch = 0;                        ///< epochs completed
+  int64_t step = 0;                     ///< optimiser steps taken
+};
+
+/// Writes `state` to `path` atomically (temp file + rename).
+void save_checkpoint(const std::string& path, const TrainingState& state);
+
+/// Reads and validates a checkpoint. Throws std::invalid_argument starting with `path` for a
+/// corrupt file (nn_core's safetensors checks), a wrong format tag, a missing or mis-shaped
+/// tensor, or an invalid config.
+TrainingState load_checkpoint(const std::string& path);
+
+/// The deployable policy from a checkpoint: the EMA model behind the configured sampler, inside
+/// the receding-horizon executor. Call reset(seed) then act(observation) each control step.
+std::unique_ptr<RecedingHorizonExecutor> load_policy(const std::string& path);
+
+}  // namespace ddpm_policy

@@ -1,0 +1,140 @@
+#include "ddpm_policy/checkpoint.hpp"
+
+#include <stdexcept>
+#include <utility>
+
+#include "ddpm_policy/config_fields.hpp"
+#include "ddpm_policy/diffusion_planner.hpp"
+
+namespace ddpm_policy {
+namespace {
+
+constexpr const char* kFormat = "ddpm_policy.checkpoint.v1";
+
+void put_prefixed(const std::string& prefix, const nn_core::StateDict& from,
+                  nn_core::StateDict& into) {
+  for (const auto& entry : from) into[prefix + entry.first] = entry.second;
+}
+
+/// The entries of `from` whose names start with `prefix`, with the prefix removed.
+template <class Map>
+Map take_prefixed(const std::string& prefix, const Map& from) {
+  Map taken;
+  for (const auto& entry : from) {
+    if (entry.first.compare(0, prefix.size(), prefix) == 0) {
+      taken[entry.first.substr(prefix.size())] = entry.second;
+    }
+  }
+  return taken;
+}
+
+nn_core::Tensor row_tensor(const Eigen::RowVectorXf& values) {
+  return nn_core::Tensor::from_vector(
+      nn_core::Shape({values.size()}),
+      std::vector<float>(values.data(), values.data() + values.size()));
+}
+
+Eigen::RowVectorXf row_vector(const nn_core::StateDict& tensors, const std::string& name,
+                              int expected_size, const std::string& path) {
+  const auto found = tensors.find(name);
+  if (found == tensors.end()) throw std::invalid_argument(path + ": missing tensor " + name);
+  const nn_core::Tensor& tensor = found->second;
+  if (tensor.dim() != 1 || tensor.numel() != expected_size) {
+    throw std::invalid_argument(path + ": tensor " + name + " must have shape [" +
+                                std::to_string(expected_size) + "] (got " + tensor.shape().str() +
+                                ")");
+  }
+  return Eigen::Map<const Eigen::RowVectorXf>(tensor.data(), expected_size);
+}
+
+MinMaxNormalizer read_normalizer(const nn_core::StateDict& tensors, const std::string& which,
+                                 int dim, const std::string& path) {
+  const std::string prefix = "normalizer." + which + ".";
+  return MinMaxNormalizer::from_parameters(row_vector(tensors, prefix + "scale", dim, path),
+                                           row_vector(tensors, prefix + "offset", dim, path),
+                                           path + ": " + prefix + "{scale,offset}");
+}
+
+std::shared_ptr<DiffusionTransformer> read_model(const nn_core::StateDict& tensors,
+                                                 const std::string& prefix, const Config& config,
+                                                 const std::string& path) {
+  nn_core::Generator unused_init(0);
+  auto model = std::make_shared<DiffusionTransformer>(config, unused_init);
+  try {
+    model->load_state_dict(take_prefixed(prefix, tensors));
+  } catch (const std::invalid_argument& error) {
+    throw std::invalid_argument(path + ": " + prefix + "* weights: " + error.what());
+  }
+  return model;
+}
+
+template <class Integer>
+Integer read_counter(const nn_core::Metadata& metadata, const std::string& key,
+                     const std::string& path) {
+  const auto found = metadata.find(key);
+  if (found == metadata.end()) throw std::invalid_argument(path + ": missing metadata " + key);
+  try {
+    std::size_t used = 0;
+    const long long value = std::stoll(found->second, &used);
+    if (used == found->second.size() && value >= 0) return static_cast<Integer>(value);
+  } catch (const std::exception&) {
+  }
+  throw std::invalid_argument(path + ": metadata " + key +
+                              " must be a non-negative integer (got '" + found->second + "')");
+}
+
+}  // namespace
+
+void save_checkpoint(const std::string& path, const TrainingState& state) {
+  if (!state.model || !state.ema_model) {
+    throw std::invalid_argument("save_checkpoint " + path + ": model and ema_model must be set");
+  }
+  nn_core::Checkpoint file;
+  put_prefixed("model.", state.model->state_dict(), file.tensors);
+  put_prefixed("ema.", state.ema_model->state_dict(), file.tensors);
+  put_prefixed("optimizer.", state.optimizer_state.tensors, file.tensors);
+  file.tensors["normalizer.obs.scale"] = row_tensor(state.normalizer.obs.scale());
+  file.tensors["normalizer.obs.offset"] = row_tensor(state.normalizer.obs.offset());
+  file.tensors["normalizer.action.scale"] = row_tensor(state.normalizer.action.scale());
+  file.tensors["normalizer.action.offset"] = row_tensor(state.normalizer.action.offset());
+  file.metadata = config_to_metadata(state.config);
+  for (const auto& entry : state.optimizer_state.metadata) {
+    file.metadata["optimizer." + entry.first] = entry.second;
+  }
+  file.metadata["format"] = kFormat;
+  file.metadata["train.epoch"] = std::to_string(state.epoch);
+  file.metadata["train.step"] = std::to_string(state.step);
+  nn_core::save_safetensors(path, file);
+}
+
+TrainingState load_checkpoint(const std::string& path) {
+  const nn_core::Checkpoint file = nn_core::load_safetensors(path);
+  const auto format = file.metadata.find("format");
+  if (format == file.metadata.end() || format->second != kFormat) {
+    throw std::invalid_argument(path + ": metadata format must be " + std::string(kFormat) +
+                                " (got " +
+                                (format == file.metadata.end() ? "none" : format->second) + ")");
+  }
+  TrainingState state;
+  state.config = config_from_metadata(file.metadata, path);
+  state.normalizer.obs = read_normalizer(file.tensors, "obs", state.config.obs_dim, path);
+  state.normalizer.action = read_normalizer(file.tensors, "action", state.config.action_dim, path);
+  state.model = read_model(file.tensors, "model.", state.config, path);
+  state.ema_model = read_model(file.tensors, "ema.", state.config, path);
+  state.optimizer_state.tensors = take_prefixed("optimizer.", file.tensors);
+  state.optimizer_state.metadata = take_prefixed("optimizer.", file.metadata);
+  state.epoch = read_counter<int>(file.metadata, "train.epoch", path);
+  state.step = read_counter<int64_t>(file.metadata, "train.step", path);
+  return state;
+}
+
+std::unique_ptr<RecedingHorizonExecutor> load_policy(const std::string& path) {
+  TrainingState state = load_checkpoint(path);
+  const Config& config = state.config;
+  auto planner = std::make_shared<DiffusionPlanner>(
+      config, state.normalizer, std::make_shared<TransformerNoisePredictor>(state.ema_model));
+  return std::make_unique<RecedingHorizonExecutor>(
+      planner, ExecutionHorizon{config.obs_steps, config.horizon, config.action_steps});
+}
+
+}  // namespace ddpm_policy
