@@ -10,6 +10,7 @@ endif()
 
 find_package(Eigen3 3.3 NO_MODULE REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
 
 add_library(nn_core
   src/activations.cpp
@@ -45,6 +46,7 @@ add_library(nn_core
   src/softmax.cpp
   src/shape_ops.cpp
   src/tensor.cpp
+  src/threads.cpp
   src/transformer.cpp
 )
 add_library(nn_core::nn_core ALIAS nn_core)
@@ -57,7 +59,7 @@ endif()
 target_include_directories(nn_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(nn_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(nn_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
 set_target_properties(nn_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(nn_core_bench bench/nn_core_bench.cpp)
@@ -112,6 +114,7 @@ if(BUILD_TESTING)
     test/test_shape.cpp
     test/test_shape_ops.cpp
     test/test_softmax.cpp
+    test/test_threads.cpp
     test/test_transformer.cpp
   )
   target_compile_options(test_nn_core PRIVATE -Wall -Wextra -Wpedantic)

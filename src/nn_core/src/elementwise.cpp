@@ -35,8 +35,6 @@ Tensor unary_op(const char* name, const Tensor& x, Forward forward, Backward bac
   return out;
 }
 
-constexpr float kSoftplusThreshold = 20.0f;  // torch.nn.functional.softplus default
-
 }  // namespace
 
 Tensor exp(const Tensor& x) {
@@ -131,18 +129,18 @@ Tensor gelu(const Tensor& x) {
 }
 
 namespace {
+/// max(x, 0) + log(1 + exp(-|x|)): stable for every x and vectorised (Eigen's log1p is scalar).
+/// Above torch's threshold of 20 the correction is below float resolution, so it equals x there.
 template <class Array>
 Eigen::ArrayXf softplus_of(const Array& a) {
-  return (a > kSoftplusThreshold).select(a, a.min(kSoftplusThreshold).exp().log1p());
+  return a.max(0.0f) + ((-a.abs()).exp() + 1.0f).log();
 }
 }  // namespace
 
 Tensor softplus(const Tensor& x) {
   return unary_op(
       "softplus", x, [](ConstArrayMap a, ArrayMap y) { y = softplus_of(a); },
-      [](ConstArrayMap a, ConstArrayMap, ConstArrayMap g, ArrayMap dx) {
-        dx += (a > kSoftplusThreshold).select(g, g * a.logistic());
-      });
+      [](ConstArrayMap a, ConstArrayMap, ConstArrayMap g, ArrayMap dx) { dx += g * a.logistic(); });
 }
 
 Tensor mish(const Tensor& x) {

@@ -4,6 +4,7 @@
 
 #include "gemm_config.hpp"
 #include "op_support.hpp"
+#include "parallel.hpp"
 #include "small_gemv.hpp"
 
 namespace nn_core {
@@ -102,30 +103,41 @@ Tensor linear(const Tensor& x, const Tensor& weight, const Tensor& bias) {
   const int64_t rows = x.numel() / in;
   Tensor out = detail::empty_like_shape(x.shape().with(-1, out_features));
   const float* bias_data = bias.defined() ? bias.data() : nullptr;
+  const int64_t macs = rows * in * out_features;
   if (!detail::small_linear(x.data(), weight.data(), bias_data, out.data(), rows, out_features,
                             in)) {
-    auto y = matrix(out.data(), rows, out_features);
-    const auto product =
-        matrix(x.data(), rows, in) * matrix(weight.data(), out_features, in).transpose();
-    if (bias_data != nullptr) {
-      y.rowwise() = detail::row_vector(bias_data, out_features);
-      y.noalias() += product;
-    } else {
-      y.noalias() = product;
-    }
+    const auto w = matrix(weight.data(), out_features, in);
+    detail::parallel_rows(rows, macs, [&](int64_t r0, int64_t r1) {
+      auto y = matrix(out.data() + r0 * out_features, r1 - r0, out_features);
+      const auto product = matrix(x.data() + r0 * in, r1 - r0, in) * w.transpose();
+      if (bias_data != nullptr) {
+        y.rowwise() = detail::row_vector(bias_data, out_features);
+        y.noalias() += product;
+      } else {
+        y.noalias() = product;
+      }
+    });
   }
-  auto backward = [rows, in, out_features](TensorImpl& output, const auto& inputs) {
-    const auto g = matrix(static_cast<const float*>(output.grad.data()), rows, out_features);
+  auto backward = [rows, in, out_features, macs](TensorImpl& output, const auto& inputs) {
+    const float* g = output.grad.data();
+    const float* xd = inputs[0]->data.data();
+    const float* wd = inputs[1]->data.data();
     if (float* gx = detail::grad_target(*inputs[0])) {
-      matrix(gx, rows, in).noalias() += g * matrix(inputs[1]->data.data(), out_features, in);
+      detail::parallel_rows(rows, macs, [&](int64_t r0, int64_t r1) {
+        matrix(gx + r0 * in, r1 - r0, in).noalias() +=
+            matrix(g + r0 * out_features, r1 - r0, out_features) * matrix(wd, out_features, in);
+      });
     }
     if (float* gw = detail::grad_target(*inputs[1])) {
-      matrix(gw, out_features, in).noalias() +=
-          g.transpose() * matrix(inputs[0]->data.data(), rows, in);
+      const auto g_all = matrix(g, rows, out_features);
+      detail::parallel_rows(out_features, macs, [&](int64_t o0, int64_t o1) {
+        matrix(gw + o0 * in, o1 - o0, in).noalias() +=
+            g_all.middleCols(o0, o1 - o0).transpose() * matrix(xd, rows, in);
+      });
     }
     if (inputs.size() > 2) {
       if (float* gb = detail::grad_target(*inputs[2])) {
-        matrix(gb, 1, out_features) += g.colwise().sum();
+        matrix(gb, 1, out_features) += matrix(g, rows, out_features).colwise().sum();
       }
     }
   };

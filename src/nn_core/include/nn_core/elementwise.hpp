@@ -22,7 +22,8 @@ Tensor sigmoid(const Tensor& x);
 Tensor silu(const Tensor& x);
 /// The exact (erf) GELU, torch's default.
 Tensor gelu(const Tensor& x);
-/// log(1 + exp(x)), linear above x = 20 (torch's threshold).
+/// log(1 + exp(x)), computed stably (equal to x in float32 above x = 17, as torch's threshold
+/// of 20 gives).
 Tensor softplus(const Tensor& x);
 /// x * tanh(softplus(x)).
 Tensor mish(const Tensor& x);

@@ -7,6 +7,7 @@
 #include "nn_core/generator.hpp"
 #include "nn_core/shape.hpp"
 #include "nn_core/tensor.hpp"
+#include "nn_core/threads.hpp"
 
 // ---- Ops ----------------------------------------------------------------------------------------
 #include "nn_core/arithmetic.hpp"
