@@ -30,6 +30,7 @@ add_library(assistive_sim
   src/scripted_feeding_controller.cpp
   src/static_body.cpp
   src/task_registry.cpp
+  src/vector_env.cpp
 )
 add_library(assistive_sim::assistive_sim ALIAS assistive_sim)
 target_compile_options(assistive_sim PRIVATE -Wall -Wextra -Wpedantic)
@@ -44,9 +45,13 @@ add_executable(assistive_sim_rollout apps/rollout.cpp)
 target_link_libraries(assistive_sim_rollout PRIVATE assistive_sim)
 target_compile_options(assistive_sim_rollout PRIVATE -Wall -Wextra -Wpedantic)
 
+add_executable(assistive_sim_bench bench/bench.cpp)
+target_link_libraries(assistive_sim_bench PRIVATE assistive_sim)
+target_compile_options(assistive_sim_bench PRIVATE -Wall -Wextra -Wpedantic)
+
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS assistive_sim_rollout RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS assistive_sim_rollout assistive_sim_bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS assistive_sim EXPORT assistive_simTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -69,6 +74,9 @@ if(BUILD_TESTING)
   include(GoogleTest)
   add_executable(test_assistive_sim
     test/test_body_description.cpp
+    test/test_collision_queries.cpp
+    test/test_env.cpp
+    test/test_feeding_task.cpp
     test/test_multibody_instance.cpp
   )
   target_link_libraries(test_assistive_sim PRIVATE assistive_sim GTest::gtest_main GTest::gmock)

@@ -161,7 +161,12 @@ std::shared_ptr<const FeedingAssets> FeedingAssets::load(const FeedingConfig& co
   assets->table.links[0].collision[0].origin.translation() += Eigen::Vector3d(0.25, -1.0, 0);
   assets->bowl = props::bowl();
   assets->ground = props::ground();
-  assets->spoon_only = props::single_link_body("spoon", props::spoon());
+  // The spoon alone, in its bowl frame (axes of the floor plate), for the food proxy and FCL.
+  LinkDescription spoon_in_bowl_frame = props::spoon();
+  for (Shape& shape : spoon_in_bowl_frame.collision) {
+    shape.origin = props::spoon_bowl_frame().inverse() * shape.origin;
+  }
+  assets->spoon_only = props::single_link_body("spoon", std::move(spoon_in_bowl_frame));
   assets->food =
       props::single_link_body("food", props::particle(config.food_radius, config.food_mass));
   assets->robot_fcl = std::make_shared<const FclShapes>(assets->robot);
@@ -360,8 +365,9 @@ void FeedingTask::build_scene(std::mt19937_64& rng) {
   for (std::size_t j = 0; j < all_joints.size(); ++j) all_joints[j] = static_cast<int>(j);
   scene_->robot->reset_joints(all_joints, robot_q_);
   scene_->spoon_proxy = std::make_unique<KinematicBody>(
-      world, spoon_proxy_shapes_.link(0), scene_->robot->link_pose(assets_->spoon_link),
-      kSpoonProxy, kGroupSpoonProxy, kGroupFood);
+      world, spoon_proxy_shapes_.link(0),
+      scene_->robot->link_pose(assets_->spoon_link) * props::spoon_bowl_frame(), kSpoonProxy,
+      kGroupSpoonProxy, kGroupFood);
   scene_->robot->set_position_targets(assets_->finger_joints,
                                       Eigen::VectorXd::Constant(3, c.finger_opening), c.finger_kp,
                                       c.finger_max_force);
@@ -401,7 +407,8 @@ void FeedingTask::build_scene(std::mt19937_64& rng) {
 }
 
 void FeedingTask::simulate_step() {
-  scene_->spoon_proxy->move_to(scene_->robot->link_pose(assets_->spoon_link));
+  scene_->spoon_proxy->move_to(scene_->robot->link_pose(assets_->spoon_link) *
+                               props::spoon_bowl_frame());
   scene_->world.step();
 }
 
@@ -436,7 +443,7 @@ double FeedingTask::step(const Eigen::VectorXd& action, Eigen::VectorXd& observa
 
   // feeding.py get_food_rewards, with the predicates evaluated by FCL.
   const Eigen::Isometry3d spoon = robot.link_pose(assets_->spoon_link);
-  spoon_poses_.assign(1, spoon);
+  spoon_poses_.assign(1, spoon * props::spoon_bowl_frame());
   spoon_fcl_.set_link_poses(spoon_poses_);
   for (std::size_t i = 0; i < scene_->food.size(); ++i) {
     food_centres_[i] = scene_->food[i]->position();

@@ -1,0 +1,148 @@
+#include <gtest/gtest.h>
+
+#include "assistive_sim/env.hpp"
+#include "assistive_sim/feeding_task.hpp"
+#include "assistive_sim/vector_env.hpp"
+
+namespace assistive_sim {
+namespace {
+
+class FeedingTaskTest : public testing::Test {
+ protected:
+  static void SetUpTestSuite() { assets_ = FeedingAssets::load(); }
+  static std::shared_ptr<const FeedingAssets> assets_;
+};
+std::shared_ptr<const FeedingAssets> FeedingTaskTest::assets_;
+
+TEST_F(FeedingTaskTest, ObservationFollowsTheReferenceLayoutInTheRobotFrame) {
+  FeedingTask task(assets_);
+  Eigen::VectorXd obs;
+  task.reset(1001, obs);
+  ASSERT_EQ(obs.size(), 25);
+  EXPECT_TRUE(task.start_pose_collision_free());
+  const Eigen::Isometry3d to_robot = assets_->robot_base.inverse();
+  const Eigen::Isometry3d spoon = to_robot * task.spoon_pose();
+  EXPECT_LT((obs.segment<3>(0) - spoon.translation()).norm(), 1e-9);
+  const Eigen::Quaterniond q(obs[6], obs[3], obs[4], obs[5]);  // stored x, y, z, w
+  EXPECT_NEAR(q.norm(), 1.0, 1e-9);
+  EXPECT_GE(obs[6], 0.0);
+  EXPECT_TRUE(q.toRotationMatrix().isApprox(spoon.linear(), 1e-9));
+  EXPECT_LT((obs.segment<3>(7) - (spoon.translation() - to_robot * task.mouth_position())).norm(),
+            1e-9);
+  for (int a = 0; a < 7; ++a) {
+    EXPECT_GE(obs[10 + a], -M_PI);
+    EXPECT_LT(obs[10 + a], M_PI);
+    const double measured = task.robot().joint_position(assets_->arm_joints[a]);
+    EXPECT_NEAR(std::remainder(obs[10 + a] - measured, 2 * M_PI), 0.0, 1e-9);
+  }
+  EXPECT_NEAR(Eigen::Vector4d(obs.segment<4>(20)).norm(), 1.0, 1e-9);
+  // The spoon starts about 0.55 m from the mouth, below and in front of the face.
+  EXPECT_GT(obs.segment<3>(7).norm(), 0.3);
+  EXPECT_LT(obs.segment<3>(7).norm(), 0.8);
+}
+
+TEST_F(FeedingTaskTest, RewardIsTheSumOfItsTermsAndMatchesHandComputedTerms) {
+  FeedingTask task(assets_);
+  Eigen::VectorXd obs;
+  task.reset(7, obs);
+  StepInfo info;
+  const Eigen::VectorXd action = Eigen::VectorXd::Constant(7, 2.0);  // clipped for control only
+  const double reward = task.step(action, obs, info);
+  double sum = 0;
+  for (const RewardTerm& t : info.reward_terms) sum += t.value;
+  EXPECT_DOUBLE_EQ(reward, sum);
+  EXPECT_EQ(info.reward_terms.size(), 8u);
+  EXPECT_NEAR(info.term("action"), -0.01 * action.norm(), 1e-12);
+  EXPECT_NEAR(info.term("distance"),
+              -(task.mouth_position() - task.spoon_pose().translation()).norm(), 1e-12);
+  EXPECT_NEAR(info.term("preference_force_nontarget"), -0.01 * info.force_on_human, 1e-12);
+  EXPECT_LE(info.term("preference_velocity"), 0.0);
+  EXPECT_THROW(info.term("nope"), std::invalid_argument);
+}
+
+TEST_F(FeedingTaskTest, SuccessNeedsSixOfEightFood) {
+  EXPECT_EQ(assets_->config.food_count(), 8);
+  EXPECT_EQ(assets_->config.success_count(), 6);
+}
+
+TEST_F(FeedingTaskTest, FoodDroppedIntoTheMouthIsEatenAndRewarded) {
+  FeedingTask task(assets_);
+  Eigen::VectorXd obs;
+  task.reset(3, obs);
+  // Released 5 cm above the mouth, a sphere falls 5.9 cm in one 0.1 s control step.
+  for (int i = 0; i < 6; ++i) {
+    task.place_food(i, task.mouth_position() + Eigen::Vector3d(0.002 * i, 0, 0.05));
+  }
+  StepInfo info;
+  task.step(Eigen::VectorXd::Zero(7), obs, info);
+  EXPECT_EQ(info.food_in_mouth, 6);
+  EXPECT_TRUE(info.success);
+  EXPECT_GE(info.term("food"), 6 * 20.0 - 2 * 5.0);
+  EXPECT_LT(info.term("preference_food_velocity"), 0.0);  // they arrive moving
+}
+
+TEST_F(FeedingTaskTest, TiltingTheSpoonOverSpillsTheFood) {
+  FeedingTask task(assets_);
+  Eigen::VectorXd obs;
+  task.reset(11, obs);
+  StepInfo info;
+  Eigen::VectorXd roll = Eigen::VectorXd::Zero(7);
+  roll[6] = 1.0;  // joint 7 turns the spoon about the forearm axis
+  for (int s = 0; s < 60 && info.food_spilled < 8; ++s) task.step(roll, obs, info);
+  EXPECT_EQ(info.food_spilled, 8);
+  EXPECT_EQ(info.food_in_mouth, 0);
+}
+
+TEST_F(FeedingTaskTest, SameSeedAndActionsGiveBitwiseIdenticalEpisodesOnAnyThreadCount) {
+  const TaskFactory factory = [] { return std::make_unique<FeedingTask>(assets_); };
+  const std::vector<std::uint64_t> seeds = {5, 6, 5};
+  std::vector<std::vector<Eigen::VectorXd>> runs;
+  for (int threads : {1, 2}) {
+    VectorEnv envs(factory, 3, threads);
+    std::vector<Eigen::VectorXd> obs;
+    envs.reset(seeds, obs);
+    std::vector<Eigen::VectorXd> trace = obs;
+    std::vector<StepResult> results;
+    for (int s = 0; s < 15; ++s) {
+      std::vector<Eigen::VectorXd> actions(3, Eigen::VectorXd::Constant(7, std::sin(0.3 * s)));
+      envs.step(actions, results);
+      for (const StepResult& r : results) trace.push_back(r.observation);
+    }
+    runs.push_back(trace);
+  }
+  ASSERT_EQ(runs[0].size(), runs[1].size());
+  for (std::size_t i = 0; i < runs[0].size(); ++i) {
+    EXPECT_EQ(runs[0][i], runs[1][i]) << "entry " << i;
+  }
+  // Envs 0 and 2 share a seed and the actions: same episode, although env 0 ran beside env 1.
+  for (std::size_t i = 0; i < runs[0].size(); i += 3) EXPECT_EQ(runs[0][i], runs[0][i + 2]);
+}
+
+TEST_F(FeedingTaskTest, ResetForgetsThePreviousEpisode) {
+  FeedingTask a(assets_), b(assets_);
+  Eigen::VectorXd obs_a, obs_b;
+  StepInfo info;
+  a.reset(99, obs_a);
+  for (int s = 0; s < 10; ++s) a.step(Eigen::VectorXd::Constant(7, 0.5), obs_a, info);
+  a.reset(42, obs_a);
+  b.reset(42, obs_b);
+  EXPECT_EQ(obs_a, obs_b);
+  a.step(Eigen::VectorXd::Constant(7, -0.3), obs_a, info);
+  b.step(Eigen::VectorXd::Constant(7, -0.3), obs_b, info);
+  EXPECT_EQ(obs_a, obs_b);
+}
+
+TEST_F(FeedingTaskTest, VectorEnvReportsABadActionWithoutStoppingTheOthers) {
+  const TaskFactory factory = [] { return std::make_unique<FeedingTask>(assets_); };
+  VectorEnv envs(factory, 2, 2);
+  std::vector<Eigen::VectorXd> obs;
+  envs.reset({1, 2}, obs);
+  std::vector<Eigen::VectorXd> actions = {Eigen::VectorXd::Zero(7), Eigen::VectorXd::Zero(6)};
+  std::vector<StepResult> results;
+  EXPECT_THROW(envs.step(actions, results), std::invalid_argument);
+  EXPECT_EQ(envs.env(0).elapsed_steps(), 1);
+  EXPECT_EQ(envs.env(1).elapsed_steps(), 0);
+}
+
+}  // namespace
+}  // namespace assistive_sim
