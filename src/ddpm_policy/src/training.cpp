@@ -42,12 +42,15 @@ Config config_for_data(Config config, const std::vector<Trajectory>& trajectorie
   return config;
 }
 
-/// The first config field in which a resumed checkpoint differs from the request, or "".
+/// The first config field in which a resumed checkpoint differs from the request, or "";
+/// the logging and checkpoint periods may change, as they do not alter the result.
 std::string first_difference(const Config& saved, const Config& requested) {
   const auto a = config_to_metadata(saved);
   const auto b = config_to_metadata(requested);
   for (const auto& entry : a) {
-    if (b.at(entry.first) != entry.second) {
+    const bool bookkeeping =
+        entry.first == "config.log_every_steps" || entry.first == "config.checkpoint_every_epochs";
+    if (!bookkeeping && b.at(entry.first) != entry.second) {
       return entry.first + " (checkpoint " + entry.second + ", requested " + b.at(entry.first) +
              ")";
     }

@@ -95,6 +95,11 @@ TEST(Checkpoint, ResumedRunMatchesAnUninterruptedOne) {
   expect_same_weights(*resumed.state.model, *straight.state.model);
   expect_same_weights(*resumed.state.ema_model, *straight.state.ema_model);
 
+  TrainRequest other_periods = tiny_request(resumed_dir, 0.0f);
+  other_periods.resume = true;
+  other_periods.config.log_every_steps = 7;  // bookkeeping may change on resume
+  EXPECT_EQ(train(other_periods).state.step, straight.state.step);
+
   TrainRequest changed = tiny_request(resumed_dir, 0.0f);
   changed.resume = true;
   changed.config.n_emb = 32;
