@@ -1,6 +1,7 @@
 #include "jaco_model/inverse_kinematics.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>

@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace jaco_model {
 namespace {
@@ -75,6 +77,19 @@ Mesh load_mesh(const std::string& path, const Eigen::Vector3d& scale) {
 }
 
 void write_obj(const Mesh& mesh, const std::string& path, const std::string& comment) {
+  std::vector<MeshPart> parts = mesh.parts;
+  if (parts.empty()) parts.push_back({"mesh", 0, mesh.triangle_count()});
+  int covered = 0;
+  for (const MeshPart& part : parts) {
+    if (part.first_triangle != covered || part.triangle_count < 0)
+      throw std::invalid_argument("write_obj " + path + ": part '" + part.name +
+                                  "' does not start where the previous part ends (triangle " +
+                                  std::to_string(covered) + ")");
+    covered += part.triangle_count;
+  }
+  if (covered != mesh.triangle_count())
+    throw std::invalid_argument("write_obj " + path + ": parts cover " + std::to_string(covered) +
+                                " of " + std::to_string(mesh.triangle_count()) + " triangles");
   const std::string temporary = path + ".tmp";
   {
     std::ofstream out(temporary);
@@ -94,13 +109,17 @@ void write_obj(const Mesh& mesh, const std::string& path, const std::string& com
                     mesh.vertices(1, i), mesh.vertices(2, i));
       out << buffer;
     }
-    for (const MeshPart& part : mesh.parts) {
+    for (const MeshPart& part : parts) {
       out << "o " << part.name << '\n';
       for (int t = part.first_triangle; t < part.first_triangle + part.triangle_count; ++t)
         out << "f " << mesh.triangles(0, t) + 1 << ' ' << mesh.triangles(1, t) + 1 << ' '
             << mesh.triangles(2, t) + 1 << '\n';
     }
-    if (!out) throw std::runtime_error("write_obj " + path + ": write failed");
+    if (!out) {
+      out.close();
+      std::filesystem::remove(temporary);
+      throw std::runtime_error("write_obj " + path + ": write failed");
+    }
   }
   std::filesystem::rename(temporary, path);
 }

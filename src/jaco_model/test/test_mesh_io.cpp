@@ -37,6 +37,17 @@ TEST(MeshIo, WrittenObjLoadsBackWithItsPartsAndScale) {
   EXPECT_TRUE(scaled.bounding_box().max().isApprox(Eigen::Vector3d(0.25, 2.0, 0.2), 1e-6));
 }
 
+TEST(MeshIo, MeshWithoutPartsIsWrittenAsOneGroupAndBadPartsAreRejected) {
+  jaco_model::Mesh mesh = jaco_model::make_box(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones());
+  mesh.parts.clear();
+  const TemporaryPath file("no_parts.obj");
+  jaco_model::write_obj(mesh, file.str(), "no parts");
+  EXPECT_EQ(jaco_model::load_mesh(file.str()).triangle_count(), 12);
+  mesh.parts.push_back({"half", 0, 6});
+  EXPECT_THAT([&] { jaco_model::write_obj(mesh, file.str(), "half"); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("parts cover 6 of 12")));
+}
+
 TEST(MeshIo, MirroringScaleKeepsTrianglesFacingOutwards) {
   const TemporaryPath file("mirror.obj");
   const std::string& path = file.str();

@@ -28,7 +28,8 @@ struct IkRequest {
 };
 
 struct IkResult {
-  Eigen::VectorXd q;               // (nq) the solution, or the attempt with the least error
+  Eigen::VectorXd q;               // (nq) the solution, or else the least-error attempt (which
+                                   // `accept` may have rejected)
   bool success = false;            // within both tolerances, limits respected and accepted
   double position_error = 0.0;     // m, of q
   double orientation_error = 0.0;  // rad, of q (0 when orientation is not matched)

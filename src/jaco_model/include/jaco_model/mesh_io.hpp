@@ -15,7 +15,9 @@ namespace jaco_model {
 /// message), or without any triangle.
 Mesh load_mesh(const std::string& path, const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
 
-/// Writes `mesh` as a Wavefront OBJ file, one `o` group per part, `comment` as its first line(s).
+/// Writes `mesh` as a Wavefront OBJ file, one `o` group per part (one group "mesh" if it has no
+/// parts), `comment` as its first line(s). Throws std::invalid_argument if the parts do not cover
+/// the triangles in order.
 /// Writes a temporary file beside `path` and renames it, so a failed write leaves no partial file.
 /// Throws std::runtime_error naming the file if it cannot be written.
 void write_obj(const Mesh& mesh, const std::string& path, const std::string& comment);
