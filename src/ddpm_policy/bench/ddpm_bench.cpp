@@ -3,10 +3,15 @@
 //   train_step_us        forward, backward and AdamW step for a batch of 64 windows
 //   sample_ddpm_100_us   one action chunk (batch 1) with 100 DDPM passes
 //   sample_ddim_10_us    one action chunk with 10 DDIM passes
-// Prints one JSON object per configuration.
+// Prints one JSON object per configuration; `ddpm_bench cpu` or `ddpm_bench dp` runs one of them,
+// and a second argument `thread-cpu-time` times with the thread's CPU clock instead of the wall
+// clock (for a machine shared with other jobs).
+#include <time.h>
+
 #include <chrono>
 #include <cstdio>
 #include <functional>
+#include <string>
 
 #include "ddpm_policy/diffusion_transformer.hpp"
 #include "ddpm_policy/random.hpp"
@@ -26,16 +31,29 @@ struct BenchShape {
   int n_obs;
 };
 
-/// Mean microseconds per call of `work` over `reps` calls, after one warm-up call.
-double time_us(int warmup, int reps, const std::function<void()>& work) {
+/// Wall-clock time, or this thread's CPU time (robust on a machine shared with other jobs).
+struct Clock {
+  bool thread_cpu = false;
+  double seconds() const {
+    if (thread_cpu) {
+      timespec t{};
+      clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+      return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+    }
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+  }
+};
+
+/// Mean microseconds per call of `work` over `reps` calls, after `warmup` calls.
+double time_us(const Clock& clock, int warmup, int reps, const std::function<void()>& work) {
   for (int i = 0; i < warmup; ++i) work();
-  const auto start = std::chrono::steady_clock::now();
+  const double start = clock.seconds();
   for (int i = 0; i < reps; ++i) work();
-  const auto elapsed = std::chrono::steady_clock::now() - start;
-  return std::chrono::duration<double, std::micro>(elapsed).count() / reps;
+  return (clock.seconds() - start) * 1e6 / reps;
 }
 
-void bench(const BenchShape& shape, int batch) {
+void bench(const BenchShape& shape, int batch, const Clock& clock) {
   Config config;
   config.obs_dim = 25;  // torch_dit_bench.py: obs_dim 25, act_dim 7 (the Feeding task's sizes)
   config.action_dim = 7;
@@ -65,7 +83,7 @@ void bench(const BenchShape& shape, int batch) {
   const RowMatrix actions =
       ddpm_policy::standard_normal(batch * config.horizon, config.action_dim, rng);
   model->train();
-  const double train_us = time_us(3, 30, [&] {
+  const double train_us = time_us(clock, 3, 30, [&] {
     ddpm_policy::train_step(*model, optimizer, schedule, obs, actions, generator);
   });
 
@@ -77,25 +95,34 @@ void bench(const BenchShape& shape, int batch) {
   request.action_dim = config.action_dim;
   request.kind = ddpm_policy::SamplerKind::kDdpm;
   const double ddpm_us =
-      time_us(1, 5, [&] { ddpm_policy::sample(schedule, predictor, cond, request, rng); });
+      time_us(clock, 1, 5, [&] { ddpm_policy::sample(schedule, predictor, cond, request, rng); });
   request.kind = ddpm_policy::SamplerKind::kDdim;
   request.inference_steps = 10;
   const double ddim_us =
-      time_us(1, 30, [&] { ddpm_policy::sample(schedule, predictor, cond, request, rng); });
+      time_us(clock, 1, 30, [&] { ddpm_policy::sample(schedule, predictor, cond, request, rng); });
 
   std::printf(
       "{\"bench\": \"dit\", \"n_emb\": %d, \"n_layer\": %d, \"n_head\": %d, \"horizon\": %d, "
       "\"n_obs\": %d, \"batch\": %d, \"params\": %lld, \"train_step_us\": %.1f, "
-      "\"sample_ddpm_100_us\": %.1f, \"sample_ddim_10_us\": %.1f, \"impl\": \"ddpm_policy\"}\n",
+      "\"sample_ddpm_100_us\": %.1f, \"sample_ddim_10_us\": %.1f, \"impl\": \"ddpm_policy\", "
+      "\"clock\": \"%s\"}\n",
       shape.n_emb, shape.n_layer, shape.n_head, shape.horizon, shape.n_obs, batch,
-      static_cast<long long>(params), train_us, ddpm_us, ddim_us);
+      static_cast<long long>(params), train_us, ddpm_us, ddim_us,
+      clock.thread_cpu ? "thread_cpu" : "wall");
   std::fflush(stdout);
 }
 
 }  // namespace
 
-int main() {
-  bench({128, 4, 4, 16, 2}, 64);  // CPU-sized
-  bench({256, 8, 4, 16, 2}, 64);  // Diffusion Policy's low-dim size
+int main(int argc, char** argv) {
+  const std::string only = argc > 1 ? argv[1] : "all";
+  const Clock clock{argc > 2 && std::string(argv[2]) == "thread-cpu-time"};
+  if ((only != "all" && only != "cpu" && only != "dp") || (argc > 2 && !clock.thread_cpu) ||
+      argc > 3) {
+    std::fprintf(stderr, "error: usage: ddpm_bench [all|cpu|dp] [thread-cpu-time]\n");
+    return 2;
+  }
+  if (only != "dp") bench({128, 4, 4, 16, 2}, 64, clock);   // CPU-sized
+  if (only != "cpu") bench({256, 8, 4, 16, 2}, 64, clock);  // Diffusion Policy's low-dim size
   return 0;
 }
