@@ -188,7 +188,7 @@ Checkpoint load_safetensors(const std::string& path) {
                      std::to_string(data_size) + "-byte data buffer (truncated file?)");
     }
     Tensor tensor = Tensor::empty(Shape(dims));
-    std::memcpy(tensor.data(), data + begin, end - begin);
+    if (end > begin) std::memcpy(tensor.data(), data + begin, end - begin);
     checkpoint.tensors.emplace(name, tensor);
     entries.push_back(Entry{name, begin, end});
   }
