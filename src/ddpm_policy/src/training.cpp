@@ -254,6 +254,7 @@ TrainResult train(const TrainRequest& request) {
     if (!checkpoint_path.empty() && checkpoint_due) {
       state.optimizer_state = optimizer.state_dict();
       save_checkpoint(checkpoint_path, state);
+      loss_log.flush();  // the log never lags the checkpoint a resume continues from
     }
   }
   state.optimizer_state = optimizer.state_dict();
