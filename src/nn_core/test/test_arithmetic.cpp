@@ -99,3 +99,27 @@ TEST(Arithmetic, IncompatibleShapesThrowNamingBoth) {
               ::testing::ThrowsMessage<std::invalid_argument>(
                   ::testing::HasSubstr("add: shapes [2, 3] and [4] do not broadcast")));
 }
+
+TEST(Arithmetic, GradientsHoldOnRandomBroadcastShapes) {
+  Generator g(99);
+  for (int trial = 0; trial < 20; ++trial) {
+    const int rank = 1 + static_cast<int>(g.below(4));
+    std::vector<int64_t> a_dims, b_dims;
+    for (int i = 0; i < rank; ++i) a_dims.push_back(1 + static_cast<int64_t>(g.below(3)));
+    // b: a suffix of a's dimensions, each kept or stretched from 1.
+    const int b_rank = 1 + static_cast<int>(g.below(rank));
+    for (int i = rank - b_rank; i < rank; ++i) b_dims.push_back(g.below(2) ? a_dims[i] : 1);
+    Tensor a = random_input(Shape(a_dims), g);
+    Tensor b = random_input(Shape(b_dims), g);
+    // Keep both operands away from 0: each is a divisor in one of the two orders below.
+    for (int64_t i = 0; i < b.numel(); ++i) b.data()[i] = 0.5f + std::abs(b.data()[i]);
+    for (int64_t i = 0; i < a.numel(); ++i) a.data()[i] += a.data()[i] < 0 ? -0.5f : 0.5f;
+    for (BinaryFn fn : {BinaryFn(nn_core::add), BinaryFn(nn_core::sub), BinaryFn(nn_core::mul),
+                        BinaryFn(nn_core::div)}) {
+      EXPECT_TRUE(gradcheck([fn](const auto& in) { return fn(in[0], in[1]); }, {a, b}))
+          << a.shape().str() << " with " << b.shape().str();
+      EXPECT_TRUE(gradcheck([fn](const auto& in) { return fn(in[1], in[0]); }, {a, b}))
+          << b.shape().str() << " with " << a.shape().str();
+    }
+  }
+}
