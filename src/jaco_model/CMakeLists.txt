@@ -35,6 +35,7 @@ add_library(jaco_model
   src/mesh_io.cpp
   src/model.cpp
   src/parametric_mesh.cpp
+  src/random_configuration.cpp
   src/sample_models.cpp
   src/urdf_loader.cpp
 )
@@ -95,6 +96,7 @@ if(BUILD_TESTING)
     test/test_mesh.cpp
     test/test_mesh_io.cpp
     test/test_parametric_mesh.cpp
+    test/test_random_configuration.cpp
     test/test_urdf_loader.cpp
   )
   target_link_libraries(test_jaco_model PRIVATE jaco_model GTest::gtest_main GTest::gmock)

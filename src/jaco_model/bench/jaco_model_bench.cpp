@@ -28,14 +28,6 @@ double elapsed_ns(Clock::time_point start) {
   return std::chrono::duration<double, std::nano>(Clock::now() - start).count();
 }
 
-Eigen::VectorXd random_configuration(const Model& model, std::mt19937_64& rng) {
-  Eigen::VectorXd q(model.nq);
-  for (int i = 0; i < model.nq; ++i)
-    q[i] = std::uniform_real_distribution<double>(std::max(model.lower_limits[i], -M_PI),
-                                                  std::min(model.upper_limits[i], M_PI))(rng);
-  return q;
-}
-
 struct IkStatistics {
   std::vector<double> microseconds;
   int successes = 0;
@@ -100,7 +92,8 @@ int main(int argc, char** argv) {
 
     const int calls = 100 * samples;
     std::vector<Eigen::VectorXd> configurations;
-    for (int i = 0; i < samples; ++i) configurations.push_back(random_configuration(model, rng));
+    for (int i = 0; i < samples; ++i)
+      configurations.push_back(jaco_model::random_configuration(model, rng));
     double checksum = 0.0;
     Clock::time_point start = Clock::now();
     for (int i = 0; i < calls; ++i)
@@ -126,7 +119,7 @@ int main(int argc, char** argv) {
     request.q_seed = Eigen::VectorXd::Zero(model.nq);
     std::vector<Eigen::Isometry3d> targets;
     for (int i = 0; i < samples; ++i) {
-      jaco_model::forward_kinematics(model, data, random_configuration(model, rng));
+      jaco_model::forward_kinematics(model, data, jaco_model::random_configuration(model, rng));
       targets.push_back(jaco_model::frame_pose(model, data, end_effector));
     }
     print_ik("ik_random_pose", "none", time_ik(model, data, request, targets), request);

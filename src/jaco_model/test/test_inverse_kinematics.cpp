@@ -13,8 +13,8 @@ using jaco_model::Data;
 using jaco_model::IkRequest;
 using jaco_model::IkResult;
 using jaco_model::Model;
+using jaco_model::random_configuration;
 using jaco_model::test_support::jaco;
-using jaco_model::test_support::random_configuration;
 using testing::HasSubstr;
 using testing::ThrowsMessage;
 

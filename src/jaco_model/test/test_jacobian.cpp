@@ -42,7 +42,7 @@ TEST(FrameJacobian, MatchesCentralDifferencesOfForwardKinematics) {
                                  "j2s7s300_link_finger_tip_2", "j2s7s300_link_4"}) {
     const int frame = model.frame_id(frame_name);
     for (int trial = 0; trial < 20; ++trial) {
-      const Eigen::VectorXd q = jaco_model::test_support::random_configuration(model, rng);
+      const Eigen::VectorXd q = jaco_model::random_configuration(model, rng);
       const jaco_model::Matrix6Xd expected = finite_difference_jacobian(model, q, frame, 1e-6);
       const jaco_model::Matrix6Xd& actual = jaco_model::frame_jacobian(model, data, q, frame);
       EXPECT_LT((actual - expected).cwiseAbs().maxCoeff(), 1e-7) << frame_name;
@@ -54,7 +54,7 @@ TEST(FrameJacobian, JointsThatDoNotMoveTheFrameHaveZeroColumns) {
   const Model& model = jaco();
   Data data(model);
   std::mt19937_64 rng(8);
-  const Eigen::VectorXd q = jaco_model::test_support::random_configuration(model, rng);
+  const Eigen::VectorXd q = jaco_model::random_configuration(model, rng);
   const jaco_model::Matrix6Xd& end_effector =
       jaco_model::frame_jacobian(model, data, q, model.frame_id("j2s7s300_end_effector"));
   EXPECT_TRUE(end_effector.rightCols(3).isZero());

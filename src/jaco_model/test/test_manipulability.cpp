@@ -30,7 +30,7 @@ TEST(Manipulability, MatchesTheFormulaAndStaysWithinZeroAndOne) {
   const int frame = model.frame_id("j2s7s300_end_effector");
   std::mt19937_64 rng(5);
   for (int trial = 0; trial < 50; ++trial) {
-    const Eigen::VectorXd q = jaco_model::test_support::random_configuration(model, rng);
+    const Eigen::VectorXd q = jaco_model::random_configuration(model, rng);
     const double index = jaco_model::manipulability(model, data, q, frame);
     const Eigen::MatrixXd jacobian = data.jacobian;
     const Eigen::VectorXd w = jaco_model::joint_limit_weights(model, q);

@@ -3,10 +3,7 @@
 
 #include <unistd.h>
 
-#include <algorithm>
-#include <cmath>
 #include <filesystem>
-#include <random>
 #include <string>
 
 #include "jaco_model/jaco_model.hpp"
@@ -17,15 +14,6 @@ namespace jaco_model::test_support {
 inline const Model& jaco() {
   static const Model model = jaco::load_jaco_model();
   return model;
-}
-
-/// Uniform within the limits; continuous joints within one turn.
-inline Eigen::VectorXd random_configuration(const Model& model, std::mt19937_64& rng) {
-  Eigen::VectorXd q(model.nq);
-  for (int i = 0; i < model.nq; ++i)
-    q[i] = std::uniform_real_distribution<double>(std::max(model.lower_limits[i], -M_PI),
-                                                  std::min(model.upper_limits[i], M_PI))(rng);
-  return q;
 }
 
 /// A file path in the temporary directory, unique to this test process (ctest runs tests in

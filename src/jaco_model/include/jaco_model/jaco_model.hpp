@@ -19,3 +19,4 @@
 #include "jaco_model/inverse_kinematics.hpp"
 #include "jaco_model/jacobian.hpp"
 #include "jaco_model/manipulability.hpp"
+#include "jaco_model/random_configuration.hpp"
