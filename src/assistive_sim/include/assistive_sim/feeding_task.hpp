@@ -36,7 +36,6 @@ struct FeedingConfig {
   double food_spilled_reward = -5.0;
   double bowl_jitter = 0.05;               // m, U(+-) in x and y
   double ik_target_jitter = 0.05;          // m, U(+-) in x, y and z
-  double head_angle_range = M_PI / 6;      // rad, head x, y, z U(+-30 deg)
   int ik_max_attempts = 100;               // random restarts of the start-pose IK
   double ik_position_tolerance = 0.01;     // m, ik_random_restarts success threshold
   double ik_orientation_tolerance = 0.02;  // rad

@@ -64,7 +64,6 @@ class RigidBodyInstance {
   Eigen::Vector3d linear_velocity() const;
   /// Takes the body out of the world: it keeps its last pose but no longer moves or touches.
   void disable();
-  bool enabled() const { return in_world_; }
 
  private:
   World& world_;
