@@ -19,9 +19,21 @@ find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 
 add_library(distill_pipeline
+  src/cli.cpp
+  src/diffusion_eval_policy.cpp
+  src/pipeline.cpp
   src/pipeline_config.cpp
+  src/ppo_eval_policy.cpp
+  src/progress.cpp
   src/run_directory.cpp
   src/sha256.cpp
+  src/sim_ppo_env.cpp
+  src/stage_collect.cpp
+  src/stage_ddpm.cpp
+  src/stage_eval.cpp
+  src/stage_filter.cpp
+  src/stage_ppo.cpp
+  src/stage_report.cpp
   src/trajectory_dataset.cpp
   src/yaml_fields.cpp
 )
@@ -33,7 +45,15 @@ target_include_directories(distill_pipeline PUBLIC
 target_link_libraries(distill_pipeline
   PUBLIC nn_core::nn_core ppo::ppo ddpm_policy::ddpm_policy assistive_sim::assistive_sim eval::eval
          yaml-cpp
-  PRIVATE hdf5::hdf5 nlohmann_json::nlohmann_json)
+  PRIVATE hdf5::hdf5 nlohmann_json::nlohmann_json CLI11::CLI11)
+include(GNUInstallDirs)
+set_source_files_properties(src/cli.cpp PROPERTIES COMPILE_DEFINITIONS
+  DISTILL_PIPELINE_INSTALLED_CONFIG_DIR="${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/distill_pipeline/config")
+
+add_executable(distill_pipeline_app apps/distill_pipeline_main.cpp)
+set_target_properties(distill_pipeline_app PROPERTIES OUTPUT_NAME distill_pipeline)
+target_compile_options(distill_pipeline_app PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(distill_pipeline_app PRIVATE distill_pipeline)
 set_target_properties(distill_pipeline PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 include(GNUInstallDirs)
@@ -42,7 +62,9 @@ install(TARGETS distill_pipeline EXPORT distill_pipelineTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS distill_pipeline_app RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY config/ DESTINATION ${CMAKE_INSTALL_DATADIR}/distill_pipeline/config)
 install(EXPORT distill_pipelineTargets NAMESPACE distill_pipeline:: DESTINATION share/distill_pipeline/cmake)
 configure_package_config_file(cmake/distill_pipelineConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/distill_pipelineConfig.cmake
@@ -59,7 +81,10 @@ if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_executable(test_distill_pipeline
+    test/test_cli.cpp
     test/test_pipeline_config.cpp
+    test/test_pipeline_end_to_end.cpp
+    test/test_progress.cpp
     test/test_run_directory.cpp
     test/test_sha256.cpp
     test/test_trajectory_dataset.cpp

@@ -22,6 +22,7 @@ add_library(eval
   src/parallel_for.cpp
   src/policy_summary.cpp
   src/report.cpp
+  src/sim_environment.cpp
   src/svg_plot.cpp
   src/wilson_interval.cpp
 )

@@ -4,8 +4,11 @@
 
 #include <algorithm>
 #include <limits>
+#include <map>
 #include <stdexcept>
+#include <type_traits>
 
+#include "ddpm_policy/config_fields.hpp"
 #include "distill_pipeline/yaml_fields.hpp"
 
 namespace distill_pipeline {
@@ -39,96 +42,95 @@ void require_known(const std::string& what, const std::string& name,
 
 constexpr long long kMaxInt = std::numeric_limits<int>::max();
 
-ddpm_policy::BetaSchedule beta_schedule_from(const std::string& name, const std::string& where) {
-  if (name == "squaredcos_cap_v2") return ddpm_policy::BetaSchedule::kSquaredCosCapV2;
-  if (name == "linear") return ddpm_policy::BetaSchedule::kLinear;
-  throw std::invalid_argument(where + " must be squaredcos_cap_v2 or linear (got '" + name + "')");
+// Fields of the ddpm section: every ddpm_policy::Config field except the ones the pipeline sets.
+bool in_ddpm_section(const std::string& name) {
+  return name != "obs_dim" && name != "action_dim" && name != "seed";
 }
 
-const char* beta_schedule_name(ddpm_policy::BetaSchedule schedule) {
-  return schedule == ddpm_policy::BetaSchedule::kLinear ? "linear" : "squaredcos_cap_v2";
+template <class Enum>
+Enum enum_from(const std::map<std::string, Enum>& names, YamlFields& fields,
+               const std::string& key) {
+  const std::string text = fields.text(key);
+  const auto found = names.find(text);
+  if (found == names.end()) {
+    std::string expected;
+    for (const auto& [name, value] : names) expected += (expected.empty() ? "" : " or ") + name;
+    throw std::invalid_argument(fields.where(key) + " must be " + expected + " (got '" + text +
+                                "')");
+  }
+  return found->second;
 }
 
-ddpm_policy::SamplerKind sampler_from(const std::string& name, const std::string& where) {
-  if (name == "ddpm") return ddpm_policy::SamplerKind::kDdpm;
-  if (name == "ddim") return ddpm_policy::SamplerKind::kDdim;
-  throw std::invalid_argument(where + " must be ddpm or ddim (got '" + name + "')");
+template <class Enum>
+std::string enum_name(const std::map<std::string, Enum>& names, Enum value) {
+  for (const auto& [name, candidate] : names) {
+    if (candidate == value) return name;
+  }
+  throw std::logic_error("enum value without a name");
 }
 
-const char* sampler_name(ddpm_policy::SamplerKind sampler) {
-  return sampler == ddpm_policy::SamplerKind::kDdim ? "ddim" : "ddpm";
-}
+// Reads one field of the ddpm section; the ranges are ddpm_policy::Config::validate's.
+struct DdpmFieldReader {
+  YamlFields& fields;
+  void operator()(const std::string& name, int& value, const char*) const {
+    if (in_ddpm_section(name)) {
+      value = static_cast<int>(fields.integer(name, std::numeric_limits<int>::min(), kMaxInt));
+    }
+  }
+  void operator()(const std::string&, std::uint64_t&, const char*) const {}  // seed: set by us
+  void operator()(const std::string& name, float& value, const char*) const {
+    value = static_cast<float>(fields.number(name, -kHuge, kHuge));
+  }
+  void operator()(const std::string& name, double& value, const char*) const {
+    value = fields.number(name, -kHuge, kHuge);
+  }
+  void operator()(const std::string& name, bool& value, const char*) const {
+    value = fields.boolean(name);
+  }
+  void operator()(const std::string& name, ddpm_policy::BetaSchedule& value, const char*) const {
+    value = enum_from(ddpm_policy::beta_schedule_names(), fields, name);
+  }
+  void operator()(const std::string& name, ddpm_policy::SamplerKind& value, const char*) const {
+    value = enum_from(ddpm_policy::sampler_names(), fields, name);
+  }
+  static constexpr double kHuge = std::numeric_limits<double>::max();
+};
 
-ddpm_policy::Config read_ddpm(YamlFields fields) {
-  ddpm_policy::Config c;
-  c.obs_steps = static_cast<int>(fields.integer("obs_steps", 1, 64));
-  c.horizon = static_cast<int>(fields.integer("horizon", 1, 256));
-  c.action_steps = static_cast<int>(fields.integer("action_steps", 1, 256));
-  c.n_layer = static_cast<int>(fields.integer("n_layer", 1, 64));
-  c.n_head = static_cast<int>(fields.integer("n_head", 1, 64));
-  c.n_emb = static_cast<int>(fields.integer("n_emb", 1, 4096));
-  c.p_drop_emb = static_cast<float>(fields.number("p_drop_emb", 0.0, 1.0));
-  c.p_drop_attn = static_cast<float>(fields.number("p_drop_attn", 0.0, 1.0));
-  c.train_timesteps = static_cast<int>(fields.integer("train_timesteps", 1, 10000));
-  c.beta_schedule = beta_schedule_from(fields.text("beta_schedule"), fields.where("beta_schedule"));
-  c.beta_start = fields.number("beta_start", 0.0, 1.0);
-  c.beta_end = fields.number("beta_end", 0.0, 1.0);
-  c.clip_sample = fields.boolean("clip_sample");
-  c.sampler = sampler_from(fields.text("sampler"), fields.where("sampler"));
-  c.inference_steps = static_cast<int>(fields.integer("inference_steps", 1, 10000));
-  c.learning_rate = static_cast<float>(fields.number("learning_rate", 0.0, 1.0));
-  c.adam_beta1 = static_cast<float>(fields.number("adam_beta1", 0.0, 1.0));
-  c.adam_beta2 = static_cast<float>(fields.number("adam_beta2", 0.0, 1.0));
-  c.adam_eps = static_cast<float>(fields.number("adam_eps", 0.0, 1.0));
-  c.weight_decay = static_cast<float>(fields.number("weight_decay", 0.0, 10.0));
-  c.warmup_steps = static_cast<int>(fields.integer("warmup_steps", 0, kMaxInt));
-  c.batch_size = static_cast<int>(fields.integer("batch_size", 1, 1 << 20));
-  c.epochs = static_cast<int>(fields.integer("epochs", 1, kMaxInt));
-  c.ema_power = static_cast<float>(fields.number("ema_power", 0.0, 10.0));
-  c.ema_inv_gamma = static_cast<float>(fields.number("ema_inv_gamma", 0.0, 1e6));
-  c.ema_min_decay = static_cast<float>(fields.number("ema_min_decay", 0.0, 1.0));
-  c.ema_max_decay = static_cast<float>(fields.number("ema_max_decay", 0.0, 1.0));
-  c.ema_update_after_step = static_cast<int>(fields.integer("ema_update_after_step", 0, kMaxInt));
-  c.log_every_steps = static_cast<int>(fields.integer("log_every_steps", 1, kMaxInt));
-  c.checkpoint_every_epochs =
-      static_cast<int>(fields.integer("checkpoint_every_epochs", 1, kMaxInt));
+// Emits one field of the ddpm section.
+struct DdpmFieldWriter {
+  YAML::Emitter& out;
+  template <class T>
+  void operator()(const std::string& name, const T& value, const char*) const {
+    if (!in_ddpm_section(name)) return;
+    out << YAML::Key << name << YAML::Value;
+    if constexpr (std::is_same_v<T, ddpm_policy::BetaSchedule>) {
+      out << enum_name(ddpm_policy::beta_schedule_names(), value);
+    } else if constexpr (std::is_same_v<T, ddpm_policy::SamplerKind>) {
+      out << enum_name(ddpm_policy::sampler_names(), value);
+    } else if constexpr (std::is_floating_point_v<T>) {
+      out << YAML::Precision(std::is_same_v<T, float> ? 9 : 17) << value;
+    } else {
+      out << value;
+    }
+  }
+};
+
+ddpm_policy::Config read_ddpm(YamlFields fields, const std::string& file) {
+  ddpm_policy::Config config;
+  ddpm_policy::visit_config_fields(config, DdpmFieldReader{fields});
   fields.reject_unknown();
-  return c;
-}
-
-void emit_ddpm(YAML::Emitter& out, const ddpm_policy::Config& c) {
-  out << YAML::BeginMap << YAML::Precision(9);
-  out << YAML::Key << "obs_steps" << YAML::Value << c.obs_steps;
-  out << YAML::Key << "horizon" << YAML::Value << c.horizon;
-  out << YAML::Key << "action_steps" << YAML::Value << c.action_steps;
-  out << YAML::Key << "n_layer" << YAML::Value << c.n_layer;
-  out << YAML::Key << "n_head" << YAML::Value << c.n_head;
-  out << YAML::Key << "n_emb" << YAML::Value << c.n_emb;
-  out << YAML::Key << "p_drop_emb" << YAML::Value << c.p_drop_emb;
-  out << YAML::Key << "p_drop_attn" << YAML::Value << c.p_drop_attn;
-  out << YAML::Key << "train_timesteps" << YAML::Value << c.train_timesteps;
-  out << YAML::Key << "beta_schedule" << YAML::Value << beta_schedule_name(c.beta_schedule);
-  out << YAML::Key << "beta_start" << YAML::Value << YAML::Precision(17) << c.beta_start;
-  out << YAML::Key << "beta_end" << YAML::Value << YAML::Precision(17) << c.beta_end;
-  out << YAML::Key << "clip_sample" << YAML::Value << c.clip_sample;
-  out << YAML::Key << "sampler" << YAML::Value << sampler_name(c.sampler);
-  out << YAML::Key << "inference_steps" << YAML::Value << c.inference_steps;
-  out << YAML::Key << "learning_rate" << YAML::Value << YAML::Precision(9) << c.learning_rate;
-  out << YAML::Key << "adam_beta1" << YAML::Value << c.adam_beta1;
-  out << YAML::Key << "adam_beta2" << YAML::Value << c.adam_beta2;
-  out << YAML::Key << "adam_eps" << YAML::Value << c.adam_eps;
-  out << YAML::Key << "weight_decay" << YAML::Value << c.weight_decay;
-  out << YAML::Key << "warmup_steps" << YAML::Value << c.warmup_steps;
-  out << YAML::Key << "batch_size" << YAML::Value << c.batch_size;
-  out << YAML::Key << "epochs" << YAML::Value << c.epochs;
-  out << YAML::Key << "ema_power" << YAML::Value << c.ema_power;
-  out << YAML::Key << "ema_inv_gamma" << YAML::Value << c.ema_inv_gamma;
-  out << YAML::Key << "ema_min_decay" << YAML::Value << c.ema_min_decay;
-  out << YAML::Key << "ema_max_decay" << YAML::Value << c.ema_max_decay;
-  out << YAML::Key << "ema_update_after_step" << YAML::Value << c.ema_update_after_step;
-  out << YAML::Key << "log_every_steps" << YAML::Value << c.log_every_steps;
-  out << YAML::Key << "checkpoint_every_epochs" << YAML::Value << c.checkpoint_every_epochs;
-  out << YAML::EndMap;
+  // obs_dim and action_dim come from the dataset; validate the rest with placeholders.
+  ddpm_policy::Config check = config;
+  check.obs_dim = check.action_dim = 1;
+  const std::string where = "config " + file;
+  try {
+    check.validate(where);
+  } catch (const std::invalid_argument& e) {
+    // "config FILE: field must be ..." -> "config FILE: ddpm.field must be ..."
+    const std::string message = e.what();
+    throw std::invalid_argument(where + ": ddpm." + message.substr(where.size() + 2));
+  }
+  return config;
 }
 
 }  // namespace
@@ -144,6 +146,12 @@ void set_seed(PipelineConfig& config, std::uint64_t seed) {
   config.seed = seed;
   config.ppo.seed = seed;
   config.ddpm.seed = seed + 1;
+}
+
+assistive_sim::EnvConfig env_config(const PipelineConfig& config) {
+  assistive_sim::EnvConfig env;
+  env.terminate_on_success = config.env.terminate_on_success;
+  return env;
 }
 
 PipelineConfig load_pipeline_config(const std::filesystem::path& path) {
@@ -187,6 +195,8 @@ PipelineConfig load_pipeline_config(const std::filesystem::path& path) {
       static_cast<int>(collect.integer("target_successes", 1, kMaxInt));
   config.collect.max_episodes = static_cast<int>(collect.integer("max_episodes", 1, kMaxInt));
   config.collect.keep_training_successes = collect.boolean("keep_training_successes");
+  config.collect.first_seed = static_cast<std::uint64_t>(
+      collect.integer("first_seed", 0, std::numeric_limits<long long>::max()));
   config.collect.threads = static_cast<int>(collect.integer("threads", 1, 256));
   collect.reject_unknown();
 
@@ -197,7 +207,7 @@ PipelineConfig load_pipeline_config(const std::filesystem::path& path) {
   config.filter.fill_with_best_returns = filter.boolean("fill_with_best_returns");
   filter.reject_unknown();
 
-  config.ddpm = read_ddpm(top.section("ddpm"));
+  config.ddpm = read_ddpm(top.section("ddpm"), file);
 
   YamlFields eval = top.section("eval");
   config.eval.episodes = static_cast<int>(eval.integer("episodes", 1, kMaxInt));
@@ -210,10 +220,6 @@ PipelineConfig load_pipeline_config(const std::filesystem::path& path) {
   top.reject_unknown();
 
   set_seed(config, static_cast<std::uint64_t>(seed));  // ppo::load_config validated the rest
-  // obs_dim and action_dim come from the dataset; validate the rest with placeholders.
-  ddpm_policy::Config ddpm = config.ddpm;
-  ddpm.obs_dim = ddpm.action_dim = 1;
-  ddpm.validate("config " + file + ": ddpm");
   return config;
 }
 
@@ -235,6 +241,7 @@ std::string to_yaml(const PipelineConfig& config) {
   out << YAML::Key << "max_episodes" << YAML::Value << config.collect.max_episodes;
   out << YAML::Key << "keep_training_successes" << YAML::Value
       << config.collect.keep_training_successes;
+  out << YAML::Key << "first_seed" << YAML::Value << config.collect.first_seed;
   out << YAML::Key << "threads" << YAML::Value << config.collect.threads;
   out << YAML::EndMap;
   out << YAML::Key << "filter" << YAML::Value << YAML::BeginMap;
@@ -243,8 +250,9 @@ std::string to_yaml(const PipelineConfig& config) {
   out << YAML::Key << "fill_with_best_returns" << YAML::Value
       << config.filter.fill_with_best_returns;
   out << YAML::EndMap;
-  out << YAML::Key << "ddpm" << YAML::Value;
-  emit_ddpm(out, config.ddpm);
+  out << YAML::Key << "ddpm" << YAML::Value << YAML::BeginMap;
+  ddpm_policy::visit_config_fields(config.ddpm, DdpmFieldWriter{out});
+  out << YAML::EndMap;
   out << YAML::Key << "eval" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "episodes" << YAML::Value << config.eval.episodes;
   out << YAML::Key << "first_seed" << YAML::Value << config.eval.first_seed;

@@ -98,9 +98,12 @@ TEST(PipelineConfig, NamesTheFileAndFieldOfEveryBadValue) {
   path = edited_preset("  n_emb: 32", "  n_emb: 32\n  n_embd: 32");
   EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
               fails_with(name(path) + "ddpm.n_embd is not a known field"));
+  path = edited_preset("n_emb: 32", "n_emb: 33");
+  EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
+              fails_with(name(path) + "ddpm.n_emb must be even and >= 4 (got 33)"));
   path = edited_preset("sampler: ddim", "sampler: euler");
   EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
-              fails_with(name(path) + "ddpm.sampler must be ddpm or ddim (got 'euler')"));
+              fails_with(name(path) + "ddpm.sampler must be ddim or ddpm (got 'euler')"));
   path = edited_preset("  total_timesteps: 1600", "  total_timesteps: 1600\n  seed: 3");
   EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
               fails_with(name(path) + "ppo.seed must not be set"));

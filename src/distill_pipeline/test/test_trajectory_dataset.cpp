@@ -61,8 +61,18 @@ TEST(TrajectoryDataset, RoundTripsEveryStoredField) {
   std::filesystem::remove(path);
 }
 
+// The first Python interpreter that can import h5py: PATH's python3, then Debian's (a pyenv or
+// virtualenv python3 on PATH may lack python3-h5py); empty if none.
+std::string python_with_h5py() {
+  for (const std::string python : {"python3", "/usr/bin/python3"}) {
+    if (std::system((python + " -c 'import h5py' > /dev/null 2>&1").c_str()) == 0) return python;
+  }
+  return "";
+}
+
 TEST(TrajectoryDataset, IsReadableWithH5pyInRobomimicLayout) {
-  if (std::system("python3 -c 'import h5py' > /dev/null 2>&1") != 0) {
+  const std::string python = python_with_h5py();
+  if (python.empty()) {
     GTEST_SKIP() << "python3-h5py is not installed; skipping the h5py layout check";
   }
   const auto path = scratch("h5py.hdf5");
@@ -83,7 +93,7 @@ assert g.attrs['success'] == 1 and g.attrs['seed'] == 7 and g.attrs['num_samples
 assert d['demo_1'].attrs['success'] == 0
 assert abs(g['obs'][1, 2] - (0.5 + 2 + 7)) < 1e-6
 )";
-  EXPECT_EQ(std::system(("python3 " + script.string() + " " + path.string()).c_str()), 0);
+  EXPECT_EQ(std::system((python + " " + script.string() + " " + path.string()).c_str()), 0);
   std::filesystem::remove(path);
   std::filesystem::remove(script);
 }

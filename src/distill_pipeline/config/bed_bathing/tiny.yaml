@@ -1,6 +1,6 @@
 # Bed Bathing, tiny: the end-to-end smoke test (every stage, well under 2 minutes). Its numbers mean
 # nothing; the fields not commented here keep the paper preset's values and sources.
-# Every field is required; `distill_pipeline run --task feeding --preset paper` reads this file.
+# Every field is required; `distill_pipeline run --task bed_bathing --preset tiny` reads this file.
 task: bed_bathing            # feeding | drinking | bed_bathing | arm_manipulation
 preset: tiny                   # the name the run records
 seed: 1                  # master seed: ppo.seed = seed, ddpm.seed = seed + 1 (--seed replaces it)
@@ -41,6 +41,7 @@ collect:                 # stochastic roll-outs of the trained PPO policy
   target_successes: 4          # smoke test
   max_episodes: 8              # smoke test
   keep_training_successes: true  # also keep successes PPO met while training (paper, Discussion)
+  first_seed: 2000000         # roll-out seeds first_seed, first_seed + 1, ... (disjoint from eval)
   threads: 2                  # roll-out threads (results do not depend on it)
 
 filter:                  # the successful subset D_succ

@@ -40,6 +40,7 @@ collect:                 # stochastic roll-outs of the trained PPO policy
   target_successes: 1000      # the paper: 1000 successful trajectories per task
   max_episodes: 20000         # cap on roll-outs (a 10 % policy needs about 10000)
   keep_training_successes: true  # also keep successes PPO met while training (paper, Discussion)
+  first_seed: 2000000         # roll-out seeds first_seed, first_seed + 1, ... (disjoint from eval)
   threads: 2                  # roll-out threads (results do not depend on it)
 
 filter:                  # the successful subset D_succ

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "assistive_sim/env.hpp"
 #include "ddpm_policy/config.hpp"
 #include "ppo/config.hpp"
 
@@ -21,6 +22,7 @@ struct CollectConfig {
   int target_successes = 1000;          // stop after this many successes (the paper: 1000)
   int max_episodes = 20000;             // cap on roll-outs when successes are rare
   bool keep_training_successes = true;  // also keep successes PPO met while training (paper, end)
+  std::uint64_t first_seed = 2000000;   // roll-out seeds first_seed, first_seed + 1, ...
   int threads = 2;                      // roll-out threads; results do not depend on it
 };
 
@@ -70,5 +72,8 @@ std::string to_yaml(const PipelineConfig& config);
 
 /// Replaces the master seed and the seeds derived from it.
 void set_seed(PipelineConfig& config, std::uint64_t seed);
+
+/// The env settings of every stage.
+assistive_sim::EnvConfig env_config(const PipelineConfig& config);
 
 }  // namespace distill_pipeline

@@ -1,0 +1,47 @@
+#pragma once
+// The paper's algorithm as stages over one run directory:
+//   ppo -> collect -> filter -> ddpm -> eval -> report
+// Each finished stage is recorded in manifest.json with its outputs' checksums; rerunning the
+// same request skips finished stages, and an interrupted stage continues from its checkpoint.
+#include <cstdint>
+#include <filesystem>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "distill_pipeline/pipeline_config.hpp"
+
+namespace distill_pipeline {
+
+/// The stage names, in order.
+const std::vector<std::string>& stage_names();
+
+struct RunRequest {
+  PipelineConfig config;
+  std::filesystem::path out;     // the run directory
+  bool overwrite = false;        // replace a run directory that holds a different config
+  std::ostream* log = nullptr;   // progress lines; null is silent
+  std::string stop_after_stage;  // return once this stage is finished ("" runs every stage)
+  // Test hooks that simulate a kill right after a checkpoint (-1: off); run_pipeline then
+  // throws Interrupted.
+  std::int64_t interrupt_ppo_after_update = -1;
+  int interrupt_ddpm_after_epoch = -1;
+};
+
+/// Thrown by the test hooks of RunRequest.
+class Interrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Runs every unfinished stage. Throws std::invalid_argument for a run directory that holds a
+/// different config (without overwrite), std::runtime_error when a stage fails (e.g. too few
+/// successes), Interrupted from the test hooks.
+void run_pipeline(const RunRequest& request);
+
+/// Rewrites eval/report.md, eval/report.json and the plots of a run whose eval stage finished.
+/// Throws std::invalid_argument naming the missing or malformed file.
+void write_report(const std::filesystem::path& run_root, std::ostream* log);
+
+}  // namespace distill_pipeline

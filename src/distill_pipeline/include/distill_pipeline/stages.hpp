@@ -1,0 +1,54 @@
+#pragma once
+// The stages of the pipeline and the files they write, relative to the run directory.
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "distill_pipeline/pipeline.hpp"
+#include "distill_pipeline/run_directory.hpp"
+
+namespace distill_pipeline {
+
+namespace run_files {
+inline constexpr const char* kPpoCheckpoint = "ppo/checkpoint.safetensors";  // resume point
+inline constexpr const char* kPpoPolicy = "ppo/policy.safetensors";          // the trained policy
+inline constexpr const char* kPpoLog = "ppo/train_log.jsonl";                // one line per update
+inline constexpr const char* kTrainingSuccesses = "ppo/training_successes.hdf5";
+inline constexpr const char* kRollouts = "data/rollouts.hdf5";    // every collected roll-out
+inline constexpr const char* kSuccesses = "data/successes.hdf5";  // D_succ, the ddpm input
+inline constexpr const char* kFilterSummary = "data/filter.json";
+inline constexpr const char* kDdpmDir = "ddpm";
+inline constexpr const char* kDdpmCheckpoint = "ddpm/checkpoint.safetensors";
+inline constexpr const char* kDdpmLoss = "ddpm/loss.csv";
+inline constexpr const char* kEpisodes = "eval/episodes.csv";
+inline constexpr const char* kReportMarkdown = "eval/report.md";
+inline constexpr const char* kReportJson = "eval/report.json";
+}  // namespace run_files
+
+/// The policy names of the eval stage and the report.
+namespace policy_names {
+inline constexpr const char* kPpoStochastic = "PPO stochastic";
+inline constexpr const char* kPpoDeterministic = "PPO deterministic";
+inline constexpr const char* kDiffusion = "Diffusion";
+}  // namespace policy_names
+
+/// What every stage sees.
+struct StageContext {
+  const RunRequest& request;
+  const PipelineConfig& config;
+  RunDirectory& run;
+  std::ostream& log;
+};
+
+/// Each stage returns the outputs (relative paths) that the manifest checksums.
+std::vector<std::string> run_ppo_stage(const StageContext& context);
+std::vector<std::string> run_collect_stage(const StageContext& context);
+std::vector<std::string> run_filter_stage(const StageContext& context);
+std::vector<std::string> run_ddpm_stage(const StageContext& context);
+std::vector<std::string> run_eval_stage(const StageContext& context);
+std::vector<std::string> run_report_stage(const StageContext& context);
+
+/// env_args of the datasets: {"env_name", "type", "env_kwargs"} as robomimic stores them.
+std::string env_args_json(const PipelineConfig& config);
+
+}  // namespace distill_pipeline

@@ -1,0 +1,92 @@
+#include "distill_pipeline/pipeline.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <functional>
+#include <nlohmann/json.hpp>
+
+#include "distill_pipeline/stages.hpp"
+
+namespace distill_pipeline {
+
+namespace {
+
+struct Stage {
+  std::string name;
+  std::function<std::vector<std::string>(const StageContext&)> run;
+  std::vector<std::string> resume_state;  // checkpoints an interrupted run continues from
+};
+
+const std::vector<Stage>& stages() {
+  using namespace run_files;
+  static const std::vector<Stage> table = {{"ppo", run_ppo_stage, {kPpoCheckpoint}},
+                                           {"collect", run_collect_stage, {}},
+                                           {"filter", run_filter_stage, {}},
+                                           {"ddpm", run_ddpm_stage, {kDdpmCheckpoint, kDdpmLoss}},
+                                           {"eval", run_eval_stage, {}},
+                                           {"report", run_report_stage, {}}};
+  return table;
+}
+
+// Discards what it is given (a null log).
+class NullBuffer : public std::streambuf {
+ protected:
+  int overflow(int c) override { return c; }
+};
+
+}  // namespace
+
+std::string env_args_json(const PipelineConfig& config) {
+  const assistive_sim::EnvConfig env = env_config(config);
+  return nlohmann::json{
+      {"env_name", config.task},
+      {"type", "assistive_sim"},
+      {"env_kwargs",
+       {{"max_steps", env.max_steps}, {"terminate_on_success", env.terminate_on_success}}}}
+      .dump();
+}
+
+const std::vector<std::string>& stage_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const Stage& stage : stages()) out.push_back(stage.name);
+    return out;
+  }();
+  return names;
+}
+
+void run_pipeline(const RunRequest& request) {
+  if (!request.stop_after_stage.empty()) {
+    const auto& names = stage_names();
+    if (std::find(names.begin(), names.end(), request.stop_after_stage) == names.end()) {
+      throw std::invalid_argument("unknown stage '" + request.stop_after_stage + "'");
+    }
+  }
+  NullBuffer null_buffer;
+  std::ostream null_log(&null_buffer);
+  std::ostream& log = request.log ? *request.log : null_log;
+  RunDirectory run(request.out, to_yaml(request.config), request.overwrite);
+  const StageContext context{request, request.config, run, log};
+  bool upstream_ran = false;  // once a stage runs, every later stage's inputs may have changed
+  for (const Stage& stage : stages()) {
+    if (!upstream_ran && run.finished(stage.name)) {
+      log << "[" << stage.name << "] finished earlier; skipped" << std::endl;
+    } else {
+      run.invalidate_from(stage.name);
+      // A checkpoint continues an interrupted stage only if its inputs are the ones it began with.
+      if (upstream_ran) {
+        for (const std::string& file : stage.resume_state) std::filesystem::remove(run.path(file));
+      }
+      upstream_ran = true;
+      log << "[" << stage.name << "] starting" << std::endl;
+      const auto start = std::chrono::steady_clock::now();
+      const std::vector<std::string> outputs = stage.run(context);
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      run.mark_finished(stage.name, outputs, seconds);
+    }
+    if (stage.name == request.stop_after_stage) return;
+  }
+}
+
+}  // namespace distill_pipeline

@@ -1,0 +1,205 @@
+// Stage report: Table 1 of this run (eval/report.md, report.json) and its plots.
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "distill_pipeline/stages.hpp"
+#include "eval/atomic_file.hpp"
+#include "eval/episodes_csv.hpp"
+#include "eval/report.hpp"
+#include "eval/svg_plot.hpp"
+
+namespace distill_pipeline {
+
+namespace {
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::invalid_argument("report: cannot read " + path.string());
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+// Table 1 of the paper, for the reference column.
+std::string paper_figures(const std::string& task) {
+  static const std::map<std::string, std::string> figures = {
+      {"feeding", "33 % -> 86 % (PPO 400k steps)"},
+      {"drinking", "10 % -> 56 % (PPO 1M steps)"},
+      {"bed_bathing", "2 % -> 12 % (PPO 2M steps)"},
+      {"arm_manipulation", "19 % -> 71 % (PPO 1M steps)"}};
+  const auto found = figures.find(task);
+  return found == figures.end() ? "" : found->second;
+}
+
+std::string display_name(const std::string& task) {
+  static const std::map<std::string, std::string> names = {
+      {"feeding", "Feeding"},
+      {"drinking", "Drinking"},
+      {"bed_bathing", "Bed Bathing"},
+      {"arm_manipulation", "Arm Manipulation"}};
+  return names.at(task);
+}
+
+// The PPO learning curves from ppo/train_log.jsonl: x env steps; mean return and success rate.
+struct LearningCurve {
+  eval::Series mean_return{"mean return", {}, {}};
+  eval::Series success_rate{"success rate", {}, {}};
+};
+
+LearningCurve learning_curve(const std::filesystem::path& path) {
+  LearningCurve curve;
+  std::istringstream lines(read_text(path));
+  int line_number = 0;
+  for (std::string line; std::getline(lines, line);) {
+    ++line_number;
+    if (line.empty()) continue;
+    try {
+      const nlohmann::json row = nlohmann::json::parse(line);
+      const double steps = row.at("env_steps").get<double>();
+      // NaN is written as null: an update without finished episodes has no point.
+      if (!row.at("mean_return").is_null()) {
+        curve.mean_return.xs.push_back(steps);
+        curve.mean_return.ys.push_back(row.at("mean_return").get<double>());
+      }
+      if (!row.at("success_rate").is_null()) {
+        curve.success_rate.xs.push_back(steps);
+        curve.success_rate.ys.push_back(row.at("success_rate").get<double>());
+      }
+    } catch (const nlohmann::json::exception& e) {
+      throw std::invalid_argument("report: " + path.string() + ": line " +
+                                  std::to_string(line_number) + ": " + e.what());
+    }
+  }
+  return curve;
+}
+
+// The diffusion training loss from ddpm/loss.csv (epoch,step,loss,lr); a resumed run appends
+// the steps after its checkpoint again, so the last row of each step wins.
+eval::Series ddpm_loss(const std::filesystem::path& path) {
+  std::istringstream lines(read_text(path));
+  std::map<double, double> loss_by_step;
+  std::string line;
+  std::getline(lines, line);  // header
+  while (std::getline(lines, line)) {
+    double epoch = 0, step = 0, loss = 0, lr = 0;
+    if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf", &epoch, &step, &loss, &lr) == 4) {
+      loss_by_step[step] = loss;
+    }
+  }
+  eval::Series series{"loss", {}, {}};
+  for (const auto& [step, loss] : loss_by_step) {
+    series.xs.push_back(step);
+    series.ys.push_back(loss);
+  }
+  return series;
+}
+
+void write_plot_if_points(const std::filesystem::path& path, const eval::LinePlot& plot) {
+  for (const eval::Series& series : plot.series) {
+    if (!series.xs.empty()) {
+      eval::write_file_atomically(path, eval::line_plot_svg(plot));
+      return;
+    }
+  }
+}
+
+std::vector<std::string> write_report_files(const RunDirectory& run, const PipelineConfig& config,
+                                            std::ostream* log) {
+  using namespace run_files;
+  const eval::EvalReport evaluation =
+      eval::parse_episodes_csv(read_text(run.path(kEpisodes)), run.path(kEpisodes).string());
+  eval::BootstrapRequest bootstrap;
+  bootstrap.resamples = config.eval.bootstrap_resamples;
+  bootstrap.seed = config.seed;
+  eval::TaskResult task =
+      eval::task_result(display_name(config.task), evaluation,
+                        {{policy_names::kPpoStochastic, policy_names::kDiffusion},
+                         {policy_names::kPpoDeterministic, policy_names::kDiffusion}},
+                        bootstrap);
+  task.reference = paper_figures(config.task);
+
+  nlohmann::json filter;
+  try {
+    filter = nlohmann::json::parse(read_text(run.path(kFilterSummary)));
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument("report: " + run.path(kFilterSummary).string() + ": " + e.what());
+  }
+  eval::Report report;
+  report.title = "Distilling PPO into a diffusion policy: " + display_name(config.task) + " (" +
+                 config.preset + " preset)";
+  report.tasks.push_back(task);
+  report.notes = {
+      "PPO: " + std::to_string(config.ppo.num_iterations() * config.ppo.batch_size()) +
+          " environment steps (ppo.total_timesteps " + std::to_string(config.ppo.total_timesteps) +
+          "), seed " + std::to_string(config.seed) + ".",
+      "Data: " + filter.at("rollouts").dump() +
+          " stochastic PPO roll-outs; the diffusion policy "
+          "learned from " +
+          filter.at("trajectories").dump() + " trajectories (" +
+          filter.at("collected_successes").dump() + " collected successes, " +
+          filter.at("training_successes").dump() + " kept from training" +
+          (filter.at("filled_with_best_failures").get<int>() > 0
+               ? ", " + filter.at("filled_with_best_failures").dump() +
+                     " best-return failures filled in: smoke-test preset, not the method"
+               : std::string()) +
+          ").",
+      "Evaluation: every policy on the same " + std::to_string(config.eval.episodes) +
+          " episode seeds " + std::to_string(config.eval.first_seed) + " .. " +
+          std::to_string(config.eval.first_seed + config.eval.episodes - 1) + "; episodes " +
+          (config.env.terminate_on_success ? "end on success (the paper's setting)"
+                                           : "end only at the time limit") +
+          ".",
+      "Success intervals: Wilson 95 %. p: exact two-sided McNemar test on the paired outcomes. "
+      "Return intervals: percentile bootstrap (" +
+          std::to_string(config.eval.bootstrap_resamples) + " resamples, seed " +
+          std::to_string(config.seed) + ").",
+      "Config hash (SHA-256 of config.yaml): " + run.config_hash() + "."};
+
+  eval::write_file_atomically(run.path(kReportMarkdown), eval::report_markdown(report));
+  eval::write_file_atomically(run.path(kReportJson), eval::report_json(report));
+
+  const LearningCurve curve = learning_curve(run.path(kPpoLog));
+  write_plot_if_points(run.path("eval/ppo_return.svg"),
+                       {"PPO learning curve: " + display_name(config.task),
+                        "environment steps",
+                        "mean episode return",
+                        {curve.mean_return}});
+  write_plot_if_points(run.path("eval/ppo_success.svg"),
+                       {"PPO training success rate: " + display_name(config.task),
+                        "environment steps",
+                        "success rate",
+                        {curve.success_rate}});
+  write_plot_if_points(run.path("eval/ddpm_loss.svg"), {"Diffusion training loss",
+                                                        "optimiser steps",
+                                                        "epsilon MSE",
+                                                        {ddpm_loss(run.path(kDdpmLoss))}});
+  eval::BarPlot bars;
+  bars.title = "Success rate, " + display_name(config.task) + " (Wilson 95 %)";
+  bars.y_label = "success rate";
+  for (const eval::PolicySummary& policy : task.policies) {
+    bars.bars.push_back({policy.name, policy.success_rate, policy.success_interval});
+  }
+  eval::write_file_atomically(run.path("eval/success_rates.svg"), eval::bar_plot_svg(bars));
+  if (log != nullptr) *log << eval::report_markdown(report);
+  return {kReportMarkdown, kReportJson};
+}
+
+}  // namespace
+
+std::vector<std::string> run_report_stage(const StageContext& context) {
+  return write_report_files(context.run, context.config, &context.log);
+}
+
+void write_report(const std::filesystem::path& run_root, std::ostream* log) {
+  const RunDirectory run = RunDirectory::open_existing(run_root);
+  if (!run.finished("eval")) {
+    throw std::invalid_argument("run directory " + run_root.string() +
+                                " has no finished eval stage; run the pipeline first");
+  }
+  write_report_files(run, load_pipeline_config(run.path("config.yaml")), log);
+}
+
+}  // namespace distill_pipeline

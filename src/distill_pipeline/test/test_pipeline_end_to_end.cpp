@@ -1,0 +1,139 @@
+// The whole pipeline on the tiny Feeding preset: every stage, the files it leaves, resume.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "distill_pipeline/cli.hpp"
+#include "distill_pipeline/pipeline.hpp"
+#include "distill_pipeline/stages.hpp"
+#include "distill_pipeline/trajectory_dataset.hpp"
+
+namespace {
+
+namespace files = distill_pipeline::run_files;
+const std::filesystem::path kConfigDir = DISTILL_PIPELINE_SOURCE_CONFIG_DIR;
+
+std::string read(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+std::filesystem::path scratch(const std::string& name) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("dp_e2e_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(path);
+  return path;
+}
+
+distill_pipeline::RunRequest tiny_request(const std::filesystem::path& out) {
+  distill_pipeline::RunRequest request;
+  request.config = distill_pipeline::load_pipeline_config(
+      distill_pipeline::preset_path(kConfigDir, "feeding", "tiny"));
+  request.out = out;
+  return request;
+}
+
+TEST(PipelineEndToEnd, TinyPresetRunsEveryStageAndLeavesReportAndDatasets) {
+  const auto out = scratch("tiny");
+  std::ostringstream log;
+  distill_pipeline::RunRequest request = tiny_request(out);
+  request.log = &log;
+  distill_pipeline::run_pipeline(request);
+
+  for (const std::string& stage : distill_pipeline::stage_names()) {
+    EXPECT_THAT(log.str(), testing::HasSubstr("[" + stage + "] starting"));
+  }
+  for (const char* file :
+       {files::kPpoPolicy, files::kPpoLog, files::kRollouts, files::kSuccesses,
+        files::kDdpmCheckpoint, files::kEpisodes, files::kReportMarkdown, files::kReportJson,
+        "eval/success_rates.svg", "config.yaml", "manifest.json"}) {
+    EXPECT_TRUE(std::filesystem::is_regular_file(out / file)) << file;
+  }
+  const nlohmann::json manifest = nlohmann::json::parse(read(out / "manifest.json"));
+  ASSERT_EQ(manifest.at("stages").size(), distill_pipeline::stage_names().size());
+
+  const distill_pipeline::TrajectoryDataset rollouts =
+      distill_pipeline::read_trajectory_dataset(out / files::kRollouts);
+  ASSERT_FALSE(rollouts.trajectories.empty());
+  EXPECT_EQ(nlohmann::json::parse(rollouts.env_args).at("env_name"), "feeding");
+  const distill_pipeline::TrajectoryDataset successes =
+      distill_pipeline::read_trajectory_dataset(out / files::kSuccesses);
+  EXPECT_GE(successes.trajectories.size(),
+            static_cast<std::size_t>(request.config.filter.min_trajectories));
+  for (const ppo::Trajectory& t : successes.trajectories) {
+    EXPECT_EQ(t.observations.size(), t.length() * t.obs_dim);
+    EXPECT_EQ(t.actions.size(), t.length() * t.act_dim);
+  }
+
+  const nlohmann::json report = nlohmann::json::parse(read(out / files::kReportJson));
+  const nlohmann::json& policies = report.at("tasks").at(0).at("policies");
+  ASSERT_EQ(policies.size(), 3u);
+  for (const nlohmann::json& policy : policies) {
+    EXPECT_EQ(policy.at("episodes"), request.config.eval.episodes);
+  }
+  EXPECT_THAT(read(out / files::kReportMarkdown), testing::HasSubstr("| Feeding |"));
+
+  // The report command rebuilds the same report from the run directory alone.
+  const std::string before = read(out / files::kReportJson);
+  const std::string run_dir = out.string();
+  const char* argv[] = {"distill_pipeline", "report", run_dir.c_str()};
+  std::ostringstream cli_out, cli_err;
+  EXPECT_EQ(distill_pipeline::run_cli(3, argv, cli_out, cli_err), 0) << cli_err.str();
+  EXPECT_EQ(read(out / files::kReportJson), before);
+  EXPECT_THAT(cli_out.str(), testing::HasSubstr("| Feeding |"));
+
+  // Rerunning the same request skips every stage.
+  std::ostringstream second_log;
+  request.log = &second_log;
+  distill_pipeline::run_pipeline(request);
+  EXPECT_THAT(second_log.str(), testing::Not(testing::HasSubstr("starting")));
+  std::filesystem::remove_all(out);
+}
+
+TEST(PipelineEndToEnd, ResumingAfterInterruptionsGivesTheUninterruptedReport) {
+  const auto reference = scratch("reference");
+  distill_pipeline::run_pipeline(tiny_request(reference));
+
+  const auto resumed = scratch("resumed");
+  distill_pipeline::RunRequest request = tiny_request(resumed);
+  request.interrupt_ppo_after_update = 1;
+  EXPECT_THROW(distill_pipeline::run_pipeline(request), distill_pipeline::Interrupted);
+  EXPECT_TRUE(std::filesystem::exists(resumed / files::kPpoCheckpoint));
+  request.interrupt_ppo_after_update = -1;
+  request.interrupt_ddpm_after_epoch = 1;
+  EXPECT_THROW(distill_pipeline::run_pipeline(request), distill_pipeline::Interrupted);
+  EXPECT_TRUE(std::filesystem::exists(resumed / files::kDdpmCheckpoint));
+  request.interrupt_ddpm_after_epoch = -1;
+  distill_pipeline::run_pipeline(request);
+
+  EXPECT_EQ(read(resumed / files::kRollouts).size(), read(reference / files::kRollouts).size());
+  EXPECT_EQ(read(resumed / files::kEpisodes), read(reference / files::kEpisodes));
+  EXPECT_EQ(read(resumed / files::kReportJson), read(reference / files::kReportJson));
+  std::filesystem::remove_all(reference);
+  std::filesystem::remove_all(resumed);
+}
+
+TEST(PipelineEndToEnd, AnUnreadableCheckpointIsReportedByNameWithStatusTwo) {
+  const auto out = scratch("corrupt");
+  distill_pipeline::RunRequest request = tiny_request(out);
+  request.interrupt_ppo_after_update = 1;
+  EXPECT_THROW(distill_pipeline::run_pipeline(request), distill_pipeline::Interrupted);
+  std::ofstream(out / files::kPpoCheckpoint, std::ios::trunc) << "not a checkpoint";
+  const std::string out_text = out.string();
+  const std::string config_dir = kConfigDir.string();
+  const char* argv[] = {"distill_pipeline", "run",          "--preset",        "tiny", "--out",
+                        out_text.c_str(),   "--config-dir", config_dir.c_str()};
+  std::ostringstream cli_out, cli_err;
+  EXPECT_EQ(distill_pipeline::run_cli(8, argv, cli_out, cli_err), 2);
+  EXPECT_THAT(cli_err.str(), testing::AllOf(testing::HasSubstr("error: "),
+                                            testing::HasSubstr(files::kPpoCheckpoint)));
+  std::filesystem::remove_all(out);
+}
+
+}  // namespace
