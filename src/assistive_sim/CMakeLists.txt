@@ -17,6 +17,13 @@ find_package(Eigen3 3.3 NO_MODULE REQUIRED)
 find_package(jaco_model CONFIG REQUIRED)
 find_package(human_model CONFIG REQUIRED)
 
+# GCC 12 reports -W(maybe-)uninitialized inside its own AVX-512 intrinsics (GCC bug 105593, fixed
+# in 13) wherever Eigen's vectorised reductions are inlined; the same workaround as human_model.
+set(ASSISTIVE_SIM_WARNINGS -Wall -Wextra -Wpedantic)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  list(APPEND ASSISTIVE_SIM_WARNINGS -Wno-uninitialized -Wno-maybe-uninitialized)
+endif()
+
 add_library(assistive_sim
   src/body_description.cpp
   src/bullet_shapes.cpp
@@ -33,7 +40,7 @@ add_library(assistive_sim
   src/vector_env.cpp
 )
 add_library(assistive_sim::assistive_sim ALIAS assistive_sim)
-target_compile_options(assistive_sim PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_options(assistive_sim PRIVATE ${ASSISTIVE_SIM_WARNINGS})
 target_include_directories(assistive_sim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
@@ -43,11 +50,11 @@ set_target_properties(assistive_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(assistive_sim_rollout apps/rollout.cpp)
 target_link_libraries(assistive_sim_rollout PRIVATE assistive_sim)
-target_compile_options(assistive_sim_rollout PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_options(assistive_sim_rollout PRIVATE ${ASSISTIVE_SIM_WARNINGS})
 
 add_executable(assistive_sim_bench bench/bench.cpp)
 target_link_libraries(assistive_sim_bench PRIVATE assistive_sim)
-target_compile_options(assistive_sim_bench PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_options(assistive_sim_bench PRIVATE ${ASSISTIVE_SIM_WARNINGS})
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -80,5 +87,6 @@ if(BUILD_TESTING)
     test/test_multibody_instance.cpp
   )
   target_link_libraries(test_assistive_sim PRIVATE assistive_sim GTest::gtest_main GTest::gmock)
+  target_compile_options(test_assistive_sim PRIVATE ${ASSISTIVE_SIM_WARNINGS})
   gtest_discover_tests(test_assistive_sim DISCOVERY_TIMEOUT 60)
 endif()
