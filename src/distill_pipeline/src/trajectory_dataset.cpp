@@ -16,6 +16,7 @@ namespace {
 class Handle {
  public:
   Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
+  Handle(Handle&& other) noexcept : id_(other.id_), close_(other.close_) { other.id_ = -1; }
   Handle(const Handle&) = delete;
   Handle& operator=(const Handle&) = delete;
   ~Handle() {
@@ -49,12 +50,27 @@ void check(herr_t status, const std::string& what) {
   if (status < 0) throw std::runtime_error(what);
 }
 
+// A creation property list without modification times, so that equal datasets give equal bytes
+// (the manifest's checksums then reproduce across runs).
+Handle untimed(hid_t property_class) {
+  Handle properties(H5Pcreate(property_class), H5Pclose);
+  H5Pset_obj_track_times(properties.get(), false);
+  return properties;
+}
+
+hid_t create_group(hid_t parent, const char* name) {
+  const Handle properties = untimed(H5P_GROUP_CREATE);
+  return H5Gcreate2(parent, name, H5P_DEFAULT, properties.get(), H5P_DEFAULT);
+}
+
 void write_matrix(hid_t group, const char* name, hid_t type, const void* data, hsize_t rows,
                   hsize_t cols, const std::string& where) {
   const hsize_t dims[2] = {rows, cols};
   Handle space(H5Screate_simple(cols == 0 ? 1 : 2, dims, nullptr), H5Sclose);
-  Handle dataset(H5Dcreate2(group, name, type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                 H5Dclose);
+  const Handle properties = untimed(H5P_DATASET_CREATE);
+  Handle dataset(
+      H5Dcreate2(group, name, type, space.get(), H5P_DEFAULT, properties.get(), H5P_DEFAULT),
+      H5Dclose);
   if (!dataset.valid()) throw std::runtime_error(where + ": cannot create dataset " + name);
   check(H5Dwrite(dataset.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
         where + ": cannot write dataset " + name);
@@ -105,13 +121,12 @@ void write_trajectory_dataset(const std::filesystem::path& path, const Trajector
   try {
     Handle file(H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
     if (!file.valid()) throw std::runtime_error(where + ": cannot create " + temporary.string());
-    Handle data(H5Gcreate2(file.get(), "data", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+    Handle data(create_group(file.get(), "data"), H5Gclose);
     std::int64_t total = 0;
     for (std::size_t i = 0; i < dataset.trajectories.size(); ++i) {
       const ppo::Trajectory& t = dataset.trajectories[i];
       const std::string name = "demo_" + std::to_string(i);
-      Handle demo(H5Gcreate2(data.get(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                  H5Gclose);
+      Handle demo(create_group(data.get(), name.c_str()), H5Gclose);
       if (!demo.valid()) throw std::runtime_error(where + ": cannot create group " + name);
       const hsize_t length = t.length();
       write_matrix(demo.get(), "obs", H5T_NATIVE_FLOAT, t.observations.data(), length, t.obs_dim,

@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 
 #include "distill_pipeline/trajectory_dataset.hpp"
 
@@ -96,6 +97,20 @@ assert abs(g['obs'][1, 2] - (0.5 + 2 + 7)) < 1e-6
   EXPECT_EQ(std::system((python + " " + script.string() + " " + path.string()).c_str()), 0);
   std::filesystem::remove(path);
   std::filesystem::remove(script);
+}
+
+TEST(TrajectoryDataset, EqualDatasetsGiveEqualFiles) {
+  const auto first = scratch("first.hdf5");
+  const auto second = scratch("second.hdf5");
+  distill_pipeline::write_trajectory_dataset(first, sample());
+  distill_pipeline::write_trajectory_dataset(second, sample());
+  const auto bytes = [](const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_EQ(bytes(first), bytes(second));
+  std::filesystem::remove(first);
+  std::filesystem::remove(second);
 }
 
 TEST(TrajectoryDataset, RejectsInconsistentTrajectoriesWithoutTouchingTheTarget) {

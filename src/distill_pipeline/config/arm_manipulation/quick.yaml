@@ -9,7 +9,7 @@ env:
   terminate_on_success: true  # end episodes on success: the paper's modification (Table 1 note)
 
 ppo:                     # ppo::Config (src/ppo/include/ppo/config.hpp); seed and env derive from above
-  total_timesteps: 32000      # quick budget (paper: 400k-2M)
+  total_timesteps: 160000     # quick budget (paper: 400k-2M)
   num_envs: 8                  # 8 x 200 = 1600 steps per update
   num_steps: 200              # one 200-step episode (Assistive Gym time limit) per sub-env per update
   num_threads: 2              # threads stepping the sub-envs (results do not depend on it)
@@ -38,16 +38,16 @@ ppo:                     # ppo::Config (src/ppo/include/ppo/config.hpp); seed an
   reward_clip: 10.0           # CleanRL default
 
 collect:                 # stochastic roll-outs of the trained PPO policy
-  target_successes: 50        # quick budget (paper: 1000)
-  max_episodes: 100           # cap on roll-outs
+  target_successes: 100       # quick budget (paper: 1000)
+  max_episodes: 300           # cap on roll-outs
   keep_training_successes: true  # also keep successes PPO met while training (paper, Discussion)
   first_seed: 2000000         # roll-out seeds first_seed, first_seed + 1, ... (disjoint from eval)
   threads: 2                  # roll-out threads (results do not depend on it)
 
 filter:                  # the successful subset D_succ
-  max_trajectories: 50        # keep at most this many
+  max_trajectories: 100       # keep at most this many
   min_trajectories: 10        # below this, fill (next field) rather than fail
-  fill_with_best_returns: true  # a 32k-step PPO rarely succeeds; the report says how many were filled
+  fill_with_best_returns: true  # a short PPO may not succeed; the report says how many were filled
 
 ddpm:                    # ddpm_policy::Config (src/ddpm_policy/include/ddpm_policy/config.hpp)
   obs_steps: 2                # To (Diffusion Policy low-dim configs)
@@ -82,7 +82,7 @@ ddpm:                    # ddpm_policy::Config (src/ddpm_policy/include/ddpm_pol
   checkpoint_every_epochs: 5   # resume granularity
 
 eval:                    # paired evaluation: every policy on the same seeds
-  episodes: 50                # per policy (quick; paper: 200)
+  episodes: 100               # per policy (quick; paper: 200)
   first_seed: 1000000         # seeds first_seed .. first_seed + episodes - 1, disjoint from training
   threads: 2                  # evaluation threads (results do not depend on them)
   bootstrap_resamples: 2000    # mean-return interval
