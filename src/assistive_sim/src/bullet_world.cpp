@@ -20,7 +20,11 @@ World::World(const WorldConfig& config)
     : config_(config),
       collision_config_(std::make_unique<btDefaultCollisionConfiguration>()),
       dispatcher_(std::make_unique<btCollisionDispatcher>(collision_config_.get())),
-      broadphase_(std::make_unique<btDbvtBroadphase>()),
+      // Not btDbvtBroadphase: its incremental tree optimisation orders nodes by their addresses,
+      // so the order of pairs, manifolds and solver rows (and the bits of the result) depended
+      // on where malloc placed the nodes, which differs between threads. The all-pairs test is
+      // ordered by collider index alone and is cheap for a few dozen colliders.
+      broadphase_(std::make_unique<btSimpleBroadphase>(config.max_colliders)),
       solver_(std::make_unique<btMultiBodyConstraintSolver>()),
       dynamics_(std::make_unique<btMultiBodyDynamicsWorld>(
           dispatcher_.get(), broadphase_.get(), solver_.get(), collision_config_.get())) {

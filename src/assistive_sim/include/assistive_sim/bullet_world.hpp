@@ -22,6 +22,7 @@ struct WorldConfig {
   double linear_slop = 1e-5;         // PyBullet linearSlop
   double warm_start = 0.1;           // PyBullet warm-starting factor
   double residual_threshold = 1e-7;  // PyBullet least-squares residual threshold
+  int max_colliders = 512;           // capacity of the broadphase (Feeding uses about 60)
 };
 
 /// Tags of colliders: `entity` names the owning body (task-defined ids), `link` its link index.
@@ -57,7 +58,7 @@ class World {
   WorldConfig config_;
   std::unique_ptr<btDefaultCollisionConfiguration> collision_config_;
   std::unique_ptr<btCollisionDispatcher> dispatcher_;
-  std::unique_ptr<btDbvtBroadphase> broadphase_;
+  std::unique_ptr<btSimpleBroadphase> broadphase_;
   std::unique_ptr<btMultiBodyConstraintSolver> solver_;
   std::unique_ptr<btMultiBodyDynamicsWorld> dynamics_;
   struct GravityOverride {
