@@ -25,6 +25,9 @@ add_library(human_model
   src/urdf_export.cpp
 )
 add_library(human_model::human_model ALIAS human_model)
+# Eigen's alignment depends on the target ISA (64 bytes with AVX-512, 16 with SSE): fix it in the
+# interface so a consumer built without -march=native lays out Eigen members as human_model does.
+target_compile_definitions(human_model PUBLIC EIGEN_MAX_ALIGN_BYTES=64)
 # GCC 12 reports -W(maybe-)uninitialized inside its own AVX-512 intrinsics (_mm512_undefined_pd,
 # GCC bug 105593, fixed in 13) wherever Eigen's vectorised reductions are inlined.
 set(HUMAN_MODEL_WARNINGS -Wall -Wextra -Wpedantic)

@@ -40,6 +40,9 @@ add_library(jaco_model
   src/urdf_loader.cpp
 )
 add_library(jaco_model::jaco_model ALIAS jaco_model)
+# Eigen's alignment depends on the target ISA (64 bytes with AVX-512, 16 with SSE): fix it in the
+# interface so a consumer built without -march=native lays out Eigen members as jaco_model does.
+target_compile_definitions(jaco_model PUBLIC EIGEN_MAX_ALIGN_BYTES=64)
 target_compile_options(jaco_model PRIVATE ${JACO_MODEL_WARNINGS})
 target_include_directories(jaco_model PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -20,7 +20,6 @@ add_library(nn_core
   src/autograd.cpp
   src/buffer.cpp
   src/clip_grad.cpp
-  src/dependency_check.cpp
   src/distributions.cpp
   src/dropout.cpp
   src/elementwise.cpp
@@ -50,6 +49,9 @@ add_library(nn_core
   src/transformer.cpp
 )
 add_library(nn_core::nn_core ALIAS nn_core)
+# Eigen's alignment depends on the target ISA (64 bytes with AVX-512, 16 with SSE): fix it in the
+# interface so a consumer built without -march=native lays out Eigen members as nn_core does.
+target_compile_definitions(nn_core PUBLIC EIGEN_MAX_ALIGN_BYTES=64)
 target_compile_options(nn_core PRIVATE -Wall -Wextra -Wpedantic)
 # GCC 12 reports -W(maybe-)uninitialized inside its own AVX-512 intrinsics (_mm512_undefined_ps,
 # GCC bug 105593, fixed in 13) wherever Eigen's vectorised exp/erf/rsqrt are inlined.
@@ -95,7 +97,6 @@ if(BUILD_TESTING)
     test/test_attention.cpp
     test/test_autograd.cpp
     test/test_clip_grad.cpp
-    test/test_dependency_check.cpp
     test/test_distributions.cpp
     test/test_dropout.cpp
     test/test_elementwise.cpp

@@ -16,7 +16,6 @@ add_library(ppo
   src/bundled_envs.cpp
   src/checkpoint.cpp
   src/config.cpp
-  src/dependency_check.cpp
   src/env.cpp
   src/episode_recorder.cpp
   src/evaluate.cpp
@@ -84,7 +83,6 @@ if(BUILD_TESTING)
   add_executable(test_ppo
     test/test_actor_critic.cpp
     test/test_config.cpp
-    test/test_dependency_check.cpp
     test/test_evaluate.cpp
     test/test_gae.cpp
     test/test_normalizers.cpp
