@@ -382,13 +382,15 @@ void FeedingTask::build_scene(std::mt19937_64& rng) {
 
   const Eigen::Vector3d spoon_position =
       scene_->robot->link_pose(assets_->spoon_link).translation();
+  // Layers of touching spheres centred on the bowl floor (apothem 14 mm: none starts in a wall),
+  // 0.5 mm above the floor and above the layer below.
   const int n = c.food_per_axis;
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
       for (int k = 0; k < n; ++k) {
         Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
-        p.translation() =
-            spoon_position + Eigen::Vector3d(0.01 * i - 0.005, 0.01 * j, 0.01 * k + 0.01);
+        p.translation() = spoon_position +
+                          Eigen::Vector3d(0.01 * i - 0.005, 0.01 * j - 0.005, 0.0105 * k + 0.0055);
         scene_->food.push_back(std::make_unique<RigidBodyInstance>(
             world, assets_->food.links[0], food_shapes_.link(0), p, Eigen::Vector3d(0, 0, kGravity),
             kFood, kGroupFood, kMaskAll & ~kGroupRobot));
