@@ -382,8 +382,9 @@ void FeedingTask::build_scene(std::mt19937_64& rng) {
 
   const Eigen::Vector3d spoon_position =
       scene_->robot->link_pose(assets_->spoon_link).translation();
-  // Layers of touching spheres centred on the bowl floor (apothem 14 mm: none starts in a wall),
-  // 0.5 mm above the floor and above the layer below.
+  // Two layers of touching spheres, 0.5 mm above the floor (at the spoon origin's height) and
+  // above the layer below, 5 mm from the bowl centre toward the handle: that spills less with zero
+  // actions than layers centred on the floor (12 vs 6 of 20 seeds without a spill).
   const int n = c.food_per_axis;
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
