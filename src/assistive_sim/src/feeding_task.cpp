@@ -395,6 +395,9 @@ void FeedingTask::build_scene(std::mt19937_64& rng) {
         scene_->food.push_back(std::make_unique<RigidBodyInstance>(
             world, assets_->food.links[0], food_shapes_.link(0), p, Eigen::Vector3d(0, 0, kGravity),
             kFood, kGroupFood, kMaskAll & ~kGroupRobot));
+        btRigidBody& body = scene_->food.back()->body();
+        body.setRollingFriction(static_cast<btScalar>(c.food_rolling_friction));
+        body.setSpinningFriction(static_cast<btScalar>(c.food_rolling_friction));
       }
     }
   }

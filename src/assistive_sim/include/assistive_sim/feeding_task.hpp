@@ -26,12 +26,13 @@ struct FeedingConfig {
   double finger_opening = 1.33;     // rad, jaco.py / §4.3 spoon gripper opening
   double finger_kp = 0.05;          // fingers: POSITION_CONTROL kp 0.05, force 500
   double finger_max_force = 500.0;
-  int food_per_axis = 2;        // 2 x 2 x 2 = 8 spheres
-  double food_radius = 0.005;   // m
-  double food_mass = 0.001;     // kg
-  int food_settle_steps = 25;   // stepSimulation calls before the first observation
-  double mouth_radius = 0.03;   // m, food centre within this of the mouth is eaten
-  double spill_distance = 0.1;  // m, food farther than this from the spoon spilled
+  int food_per_axis = 2;               // 2 x 2 x 2 = 8 spheres
+  double food_radius = 0.005;          // m
+  double food_mass = 0.001;            // kg
+  double food_rolling_friction = 0.1;  // rolling and spinning; 0 in Assistive Gym (README)
+  int food_settle_steps = 25;          // stepSimulation calls before the first observation
+  double mouth_radius = 0.03;          // m, food centre within this of the mouth is eaten
+  double spill_distance = 0.1;         // m, food farther than this from the spoon spilled
   double food_in_mouth_reward = 20.0;
   double food_spilled_reward = -5.0;
   double bowl_jitter = 0.05;               // m, U(+-) in x and y
