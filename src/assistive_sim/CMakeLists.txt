@@ -85,6 +85,7 @@ if(BUILD_TESTING)
     test/test_env.cpp
     test/test_feeding_task.cpp
     test/test_multibody_instance.cpp
+    test/test_vector_env.cpp
   )
   target_link_libraries(test_assistive_sim PRIVATE assistive_sim GTest::gtest_main GTest::gmock)
   target_compile_options(test_assistive_sim PRIVATE ${ASSISTIVE_SIM_WARNINGS})

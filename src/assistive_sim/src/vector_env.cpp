@@ -17,6 +17,7 @@ VectorEnv::VectorEnv(const TaskFactory& factory, int num_envs, int num_threads,
   envs_.reserve(static_cast<std::size_t>(num_envs));
   for (int i = 0; i < num_envs; ++i) envs_.emplace_back(factory(), config);
   errors_.resize(envs_.size());
+  num_threads_ = num_threads;
   for (int t = 1; t < num_threads; ++t) threads_.emplace_back(&VectorEnv::worker, this, t);
 }
 
@@ -31,7 +32,7 @@ VectorEnv::~VectorEnv() {
 
 void VectorEnv::worker(int index) {
   long seen = 0;
-  const int stride = static_cast<int>(threads_.size()) + 1;
+  const int stride = num_threads_;
   for (;;) {
     const std::function<void(int)>* job = nullptr;
     {
@@ -66,7 +67,7 @@ void VectorEnv::run(const std::function<void(int)>& job) {
     ++generation_;
   }
   work_ready_.notify_all();
-  const int stride = static_cast<int>(threads_.size()) + 1;
+  const int stride = num_threads_;
   for (int i = 0; i < size(); i += stride) task(i);
   {
     std::unique_lock<std::mutex> lock(mutex_);

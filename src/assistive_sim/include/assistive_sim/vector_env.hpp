@@ -35,6 +35,9 @@ class VectorEnv {
   void worker(int index);
 
   std::vector<Env> envs_;
+  // Threads that run jobs, the caller's included; fixed before any worker starts, because the
+  // workers read it while the constructor is still filling threads_.
+  int num_threads_ = 1;
   std::vector<std::thread> threads_;
   std::mutex mutex_;
   std::condition_variable work_ready_, work_done_;
