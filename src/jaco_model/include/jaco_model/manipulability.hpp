@@ -18,4 +18,11 @@ double manipulability(const Model& model, Data& data, const Eigen::VectorXd& q, 
 /// The weights w_i above for every q entry (nq).
 Eigen::VectorXd joint_limit_weights(const Model& model, const Eigen::VectorXd& q);
 
+/// One weight w(q) of a joint with limits [lower, upper] (0.001 when upper <= lower).
+double joint_limit_weight(double q, double lower, double upper);
+
+/// The index above for a given (6, n) Jacobian and n weights: det(J W J^T)^(1/6) /
+/// (tr(J W J^T) / 6), 0 when the trace is 0. Throws std::invalid_argument on a size mismatch.
+double weighted_isotropy(const Matrix6Xd& jacobian, const Eigen::VectorXd& weights);
+
 }  // namespace jaco_model
