@@ -25,6 +25,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
 endif()
 
 add_library(assistive_sim
+  src/base_placement.cpp
   src/body_description.cpp
   src/bullet_shapes.cpp
   src/bullet_world.cpp
@@ -80,6 +81,7 @@ if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_executable(test_assistive_sim
+    test/test_base_placement.cpp
     test/test_body_description.cpp
     test/test_collision_queries.cpp
     test/test_env.cpp
