@@ -40,6 +40,7 @@ Tensor dropout(const Tensor& x, float p, bool training, Generator& generator) {
 
 Dropout::Dropout(float p, uint64_t seed) : p_(p), generator_(seed) {
   check_probability(p);
+  register_generator("generator", &generator_);
 }
 
 Tensor Dropout::forward(const Tensor& input) {

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <set>
 #include <stdexcept>
+#include <string>
 
 #include "op_support.hpp"
 
@@ -62,6 +64,52 @@ void EMAModel::step(const Module& model) {
     detail::array(avg.data(), avg.numel()) = detail::array(current.data(), current.numel());
   }
   ++optimization_step_;
+}
+
+Checkpoint EMAModel::state_dict() const {
+  return {averaged_, {{"optimization_step", std::to_string(optimization_step_)}}};
+}
+
+void EMAModel::load_state_dict(const Checkpoint& checkpoint) {
+  std::string problems;
+  for (const auto& [name, tensor] : averaged_) {
+    const auto it = checkpoint.tensors.find(name);
+    if (it == checkpoint.tensors.end()) {
+      problems += "\n  missing tensor '" + name + "' (expected shape " + tensor.shape().str() + ")";
+    } else if (it->second.shape() != tensor.shape()) {
+      problems += "\n  '" + name + "': expected shape " + tensor.shape().str() + ", got " +
+                  it->second.shape().str();
+    }
+  }
+  for (const auto& entry : checkpoint.tensors) {
+    if (averaged_.find(entry.first) == averaged_.end()) {
+      problems += "\n  unexpected tensor '" + entry.first + "'";
+    }
+  }
+  int64_t step = -1;
+  const auto found = checkpoint.metadata.find("optimization_step");
+  if (found == checkpoint.metadata.end()) {
+    problems += "\n  missing metadata 'optimization_step'";
+  } else {
+    try {
+      size_t used = 0;
+      step = std::stoll(found->second, &used);
+      if (used != found->second.size()) step = -1;
+    } catch (const std::exception&) {
+      step = -1;
+    }
+    if (step < 0) {
+      problems += "\n  metadata 'optimization_step' must be a non-negative integer, got '" +
+                  found->second + "'";
+    }
+  }
+  if (!problems.empty()) throw std::invalid_argument("EMAModel::load_state_dict:" + problems);
+  for (auto& [name, tensor] : averaged_) {
+    std::memcpy(tensor.data(), checkpoint.tensors.at(name).data(),
+                sizeof(float) * static_cast<size_t>(tensor.numel()));
+  }
+  optimization_step_ = step;
+  decay_ = step > 0 ? decay_at(step - 1) : 0.0;
 }
 
 }  // namespace nn_core

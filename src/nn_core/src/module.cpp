@@ -14,6 +14,12 @@ void Module::collect(const std::string& prefix, bool buffers,
   for (const auto& [name, child] : children_) child->collect(prefix + name + ".", buffers, out);
 }
 
+void Module::collect_generators(const std::string& prefix,
+                                std::vector<std::pair<std::string, Generator*>>& out) const {
+  for (const auto& [name, generator] : generators_) out.emplace_back(prefix + name, generator);
+  for (const auto& [name, child] : children_) child->collect_generators(prefix + name + ".", out);
+}
+
 std::vector<Tensor> Module::parameters() const {
   std::vector<Tensor> result;
   for (auto& [name, tensor] : named_parameters()) result.push_back(tensor);
@@ -62,6 +68,42 @@ void Module::load_state_dict(const StateDict& state) {
   }
 }
 
+Metadata Module::extra_state() const {
+  std::vector<std::pair<std::string, Generator*>> generators;
+  collect_generators("", generators);
+  Metadata result;
+  for (const auto& [name, generator] : generators) result.emplace(name, generator->state());
+  return result;
+}
+
+void Module::load_extra_state(const Metadata& state) {
+  std::vector<std::pair<std::string, Generator*>> generators;
+  collect_generators("", generators);
+  std::string problems;
+  std::vector<std::pair<Generator*, Generator>> restored;
+  for (const auto& [name, generator] : generators) {
+    const auto it = state.find(name);
+    if (it == state.end()) {
+      problems += "\n  missing key '" + name + "'";
+      continue;
+    }
+    Generator parsed(0);
+    try {
+      parsed.set_state(it->second);
+      restored.emplace_back(generator, parsed);
+    } catch (const std::invalid_argument& error) {
+      problems += "\n  '" + name + "': " + error.what();
+    }
+  }
+  for (const auto& entry : state) {
+    const auto known = std::find_if(generators.begin(), generators.end(),
+                                    [&entry](const auto& g) { return g.first == entry.first; });
+    if (known == generators.end()) problems += "\n  unexpected key '" + entry.first + "'";
+  }
+  if (!problems.empty()) throw std::invalid_argument("load_extra_state:" + problems);
+  for (auto& [target, value] : restored) *target = value;
+}
+
 void Module::zero_grad() {
   for (Tensor& p : parameters()) p.zero_grad();
 }
@@ -80,6 +122,10 @@ Tensor Module::register_parameter(const std::string& name, Tensor tensor) {
 Tensor Module::register_buffer(const std::string& name, Tensor tensor) {
   buffers_.emplace_back(name, tensor);
   return tensor;
+}
+
+void Module::register_generator(const std::string& name, Generator* generator) {
+  generators_.emplace_back(name, generator);
 }
 
 }  // namespace nn_core

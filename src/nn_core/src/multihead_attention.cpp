@@ -31,6 +31,7 @@ MultiheadAttention::MultiheadAttention(int64_t embed_dim, int64_t num_heads, Gen
   in_proj_bias = register_parameter("in_proj_bias", Tensor::zeros(Shape{3 * embed_dim}));
   out_proj = register_module("out_proj", std::make_shared<Linear>(embed_dim, embed_dim, generator));
   init::zeros_(out_proj->bias);
+  register_generator("dropout_generator", &dropout_generator_);
 }
 
 Tensor MultiheadAttention::forward(const Tensor& query, const Tensor& key, const Tensor& value,

@@ -49,3 +49,66 @@ TEST(EMAModel, RejectsAnotherArchitecture) {
   EXPECT_THROW(ema.step(other), std::invalid_argument);
   EXPECT_THROW(nn_core::EMAModel(model, {0, 1.0, 0.75, 0.5, 0.1}), std::invalid_argument);
 }
+
+TEST(EMAModel, StateDictRestartsAtTheSavedStepExactly) {
+  nn_core::Generator g(4);
+  nn_core::Linear model(3, 2, g);
+  nn_core::EMAModel straight(model);
+  nn_core::EMAModel first(model);
+  auto perturb = [&model](int k) {
+    for (Tensor& p : model.parameters()) {
+      for (int64_t i = 0; i < p.numel(); ++i) p.data()[i] += 0.1f * static_cast<float>(k + i);
+    }
+  };
+  for (int k = 0; k < 4; ++k) {
+    perturb(k);
+    straight.step(model);
+    first.step(model);
+  }
+  const nn_core::Checkpoint saved = first.state_dict();
+  EXPECT_EQ(saved.metadata.at("optimization_step"), "4");
+
+  nn_core::Linear fresh(3, 2, g);  // other weights: everything must come from the checkpoint
+  nn_core::EMAModel resumed(fresh);
+  resumed.load_state_dict(saved);
+  EXPECT_EQ(resumed.optimization_step(), 4);
+  EXPECT_EQ(resumed.decay(), first.decay());
+  for (int k = 4; k < 9; ++k) {
+    perturb(k);
+    straight.step(model);
+    resumed.step(model);
+  }
+  EXPECT_EQ(resumed.optimization_step(), straight.optimization_step());
+  for (const auto& [name, tensor] : straight.averaged()) {
+    EXPECT_EQ(resumed.averaged().at(name).to_vector(), tensor.to_vector()) << name;
+  }
+}
+
+TEST(EMAModel, LoadStateDictRejectsMismatchesWithoutChanges) {
+  nn_core::Generator g(5);
+  nn_core::Linear model(2, 2, g);
+  nn_core::EMAModel ema(model);
+  ema.step(model);
+  const std::vector<float> before = ema.averaged().at("weight").to_vector();
+  nn_core::Checkpoint bad = ema.state_dict();
+  bad.tensors.erase("bias");
+  bad.tensors["weight"] = Tensor::zeros(nn_core::Shape{3, 2});
+  bad.tensors["extra"] = Tensor::zeros(nn_core::Shape{1});
+  bad.metadata["optimization_step"] = "-2";
+  try {
+    ema.load_state_dict(bad);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("missing tensor 'bias'"), std::string::npos) << message;
+    EXPECT_NE(message.find("'weight': expected shape"), std::string::npos) << message;
+    EXPECT_NE(message.find("unexpected tensor 'extra'"), std::string::npos) << message;
+    EXPECT_NE(message.find("'optimization_step' must be a non-negative integer"), std::string::npos)
+        << message;
+  }
+  nn_core::Checkpoint no_step = ema.state_dict();
+  no_step.metadata.clear();
+  EXPECT_THROW(ema.load_state_dict(no_step), std::invalid_argument);
+  EXPECT_EQ(ema.optimization_step(), 1);
+  EXPECT_EQ(ema.averaged().at("weight").to_vector(), before);
+}

@@ -36,3 +36,33 @@ TEST(Generator, BelowStaysInRangeAndRejectsZero) {
   for (int i = 0; i < 1000; ++i) EXPECT_LT(g.below(7), 7u);
   EXPECT_THROW(g.below(0), std::invalid_argument);
 }
+
+TEST(Generator, SavedStateContinuesTheStreamExactly) {
+  nn_core::Generator a(5);
+  a.next_u64();
+  a.normal();  // leaves the second Box-Muller draw cached
+  const std::string saved = a.state();
+  nn_core::Generator b(99);
+  b.set_state(saved);
+  EXPECT_EQ(b.state(), saved);
+  EXPECT_EQ(a.normal(), b.normal());  // the cached draw
+  for (int i = 0; i < 50; ++i) {
+    EXPECT_EQ(a.next_u64(), b.next_u64());
+    EXPECT_EQ(a.normal(), b.normal());
+  }
+  nn_core::Generator fresh(7), copy(0);
+  copy.set_state(fresh.state());
+  EXPECT_EQ(fresh.uniform(), copy.uniform());
+}
+
+TEST(Generator, MalformedStatesAreRejectedAndChangeNothing) {
+  nn_core::Generator g(3);
+  const std::string before = g.state();
+  for (const std::string bad :
+       {std::string(""), std::string("xoshiro256** 1 2 3"), std::string("pcg 1 2 3 4 -"),
+        std::string("xoshiro256** 0 0 0 0 -"), std::string("xoshiro256** 1 2 3 4 -  extra"),
+        std::string("xoshiro256** 1 2 3 4 3f80"), std::string("xoshiro256** 1 2 3 4 zz")}) {
+    EXPECT_THROW(g.set_state(bad), std::invalid_argument) << bad;
+    EXPECT_EQ(g.state(), before);
+  }
+}

@@ -98,3 +98,46 @@ TEST(TransformerDecoderLayer, DropoutIsActiveInTrainingAndOffInEval) {
   decoder.train();
   EXPECT_NE(decoder.forward(tgt, memory).to_vector(), a.to_vector());
 }
+
+TEST(TransformerDecoderLayer, ExtraStateRestoresEveryDropoutGeneratorExactly) {
+  Generator g(6);
+  nn_core::TransformerDecoder a({8, 2, 16, 0.3f, 40}, 2, g);
+  const nn_core::Metadata initial = a.extra_state();
+  // Per layer: the two attentions' generators and the four Dropout modules'.
+  EXPECT_EQ(initial.size(), 2u * 6u);
+  EXPECT_EQ(initial.count("layers.1.self_attn.dropout_generator"), 1u);
+  EXPECT_EQ(initial.count("layers.0.dropout3.generator"), 1u);
+
+  const Tensor x = random_input(Shape{2, 3, 8}, g);
+  const Tensor memory = random_input(Shape{2, 2, 8}, g);
+  a.forward(x, memory);  // advances every generator
+  const nn_core::Metadata saved = a.extra_state();
+  EXPECT_NE(saved, initial);
+  const std::vector<float> next = a.forward(x, memory).to_vector();
+
+  Generator other(7);
+  nn_core::TransformerDecoder b({8, 2, 16, 0.3f, 40}, 2, other);
+  b.load_state_dict(a.state_dict());
+  b.load_extra_state(saved);
+  EXPECT_EQ(b.forward(x, memory).to_vector(), next);
+  EXPECT_EQ(b.extra_state(), a.extra_state());
+}
+
+TEST(TransformerDecoderLayer, LoadExtraStateRejectsMismatchesWithoutChanges) {
+  Generator g(8);
+  nn_core::TransformerDecoderLayer layer({4, 2, 8, 0.1f, 0}, g);
+  const nn_core::Metadata before = layer.extra_state();
+  nn_core::Metadata bad = before;
+  bad.erase("dropout1.generator");
+  bad["dropout9.generator"] = before.at("dropout.generator");
+  bad["dropout2.generator"] = "not a state";
+  try {
+    layer.load_extra_state(bad);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_THAT(error.what(), testing::HasSubstr("missing key 'dropout1.generator'"));
+    EXPECT_THAT(error.what(), testing::HasSubstr("unexpected key 'dropout9.generator'"));
+    EXPECT_THAT(error.what(), testing::HasSubstr("'dropout2.generator': Generator::set_state"));
+  }
+  EXPECT_EQ(layer.extra_state(), before);
+}

@@ -13,7 +13,8 @@ Tensor dropout(const Tensor& x, float p, bool training, Generator& generator);
 
 class Dropout : public UnaryModule {
  public:
-  /// Draws its masks from its own generator, seeded with `seed`.
+  /// Draws its masks from its own generator, seeded with `seed`; extra_state() holds its state
+  /// under "generator".
   explicit Dropout(float p, uint64_t seed = 0);
   /// Active only in training mode (Module::train()).
   Tensor forward(const Tensor& input) override;

@@ -37,6 +37,14 @@ class EMAModel {
   /// Loads the averaged values into a model of the same architecture (e.g. for evaluation).
   void copy_to(Module& model) const { model.load_state_dict(averaged_); }
 
+  /// The averaged tensors (handles, by name) and metadata "optimization_step", ready for
+  /// save_safetensors: what an exact resume needs.
+  Checkpoint state_dict() const;
+  /// Restores what state_dict() produced for the same architecture, so step() continues with the
+  /// saved update count. Throws std::invalid_argument naming every missing, unexpected or
+  /// mis-shaped tensor and a missing or malformed step; on error nothing is modified.
+  void load_state_dict(const Checkpoint& checkpoint);
+
  private:
   EMAOptions options_;
   StateDict averaged_;

@@ -2,6 +2,7 @@
 // The one source of randomness in nn_core: an explicitly seeded, platform-independent generator.
 
 #include <cstdint>
+#include <string>
 
 namespace nn_core {
 
@@ -20,6 +21,13 @@ class Generator {
   float normal();
   /// Uniform integer in [0, bound); bound must be > 0.
   uint64_t below(uint64_t bound);
+
+  /// The whole state (xoshiro words and the cached normal) as text, for checkpoints: a generator
+  /// given it with set_state continues with exactly the numbers this one would draw next.
+  std::string state() const;
+  /// Restores what state() returned. Throws std::invalid_argument, leaving this generator
+  /// unchanged, unless `state` is such a text with a nonzero xoshiro state.
+  void set_state(const std::string& state);
 
  private:
   uint64_t state_[4];

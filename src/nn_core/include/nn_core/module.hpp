@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "nn_core/generator.hpp"
 #include "nn_core/state_dict.hpp"
 #include "nn_core/tensor.hpp"
 
@@ -35,6 +36,15 @@ class Module {
   /// any shape mismatch (expected vs got); on error nothing is modified.
   void load_state_dict(const StateDict& state);
 
+  /// State that is not a tensor but that an exact resume needs: the generators of dropout
+  /// modules and attention dropout, by full name ("decoder.layers.0.dropout1.generator"), as
+  /// Generator::state() text (PyTorch keeps such state in get_extra_state).
+  Metadata extra_state() const;
+  /// Restores what extra_state() returned for the same architecture. Throws
+  /// std::invalid_argument naming every missing, unexpected or malformed entry; on error nothing
+  /// is modified.
+  void load_extra_state(const Metadata& state);
+
   /// Drops the gradients of all parameters.
   void zero_grad();
   /// Switches training mode (dropout active) for this module and all children.
@@ -47,6 +57,8 @@ class Module {
   /// Registers a parameter (marks it requires_grad) and returns the handle.
   Tensor register_parameter(const std::string& name, Tensor tensor);
   Tensor register_buffer(const std::string& name, Tensor tensor);
+  /// Makes a generator the module owns part of extra_state(); it must live as long as the module.
+  void register_generator(const std::string& name, Generator* generator);
   template <class M>
   std::shared_ptr<M> register_module(const std::string& name, std::shared_ptr<M> module) {
     children_.emplace_back(name, module);
@@ -56,10 +68,13 @@ class Module {
  private:
   void collect(const std::string& prefix, bool buffers,
                std::vector<std::pair<std::string, Tensor>>& out) const;
+  void collect_generators(const std::string& prefix,
+                          std::vector<std::pair<std::string, Generator*>>& out) const;
 
   std::vector<std::pair<std::string, Tensor>> parameters_;
   std::vector<std::pair<std::string, Tensor>> buffers_;
   std::vector<std::pair<std::string, std::shared_ptr<Module>>> children_;
+  std::vector<std::pair<std::string, Generator*>> generators_;
   bool training_ = true;
 };
 

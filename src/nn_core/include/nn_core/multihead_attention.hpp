@@ -10,7 +10,8 @@ class MultiheadAttention : public Module {
  public:
   /// Parameters as torch names and initialises them: in_proj_weight (3E, E) xavier-uniform,
   /// in_proj_bias (3E) zeros, out_proj (Linear E -> E) with a zero bias. `dropout` acts on the
-  /// attention weights in training mode, with masks from a generator seeded by `dropout_seed`.
+  /// attention weights in training mode, with masks from a generator seeded by `dropout_seed`
+  /// (extra_state() entry "dropout_generator").
   /// Throws std::invalid_argument unless num_heads divides embed_dim.
   MultiheadAttention(int64_t embed_dim, int64_t num_heads, Generator& generator,
                      float dropout = 0.0f, uint64_t dropout_seed = 0);
