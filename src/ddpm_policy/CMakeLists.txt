@@ -32,7 +32,8 @@ target_compile_options(ddpm_policy PRIVATE -Wall -Wextra -Wpedantic)
 target_include_directories(ddpm_policy PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(ddpm_policy PUBLIC nn_core::nn_core PRIVATE hdf5::hdf5)
+# PUBLIC: hdf5_handle.hpp, a public header, includes <hdf5.h>
+target_link_libraries(ddpm_policy PUBLIC nn_core::nn_core hdf5::hdf5)
 set_target_properties(ddpm_policy PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 find_package(CLI11 CONFIG REQUIRED)

@@ -9,10 +9,10 @@
 namespace ddpm_policy {
 namespace {
 
-constexpr const char* kFormat = "ddpm_policy.checkpoint.v1";
+constexpr const char* kFormat = "ddpm_policy.checkpoint.v2";  // v2: EMA step, generators
 
-void put_prefixed(const std::string& prefix, const nn_core::StateDict& from,
-                  nn_core::StateDict& into) {
+template <class Map>
+void put_prefixed(const std::string& prefix, const Map& from, Map& into) {
   for (const auto& entry : from) into[prefix + entry.first] = entry.second;
 }
 
@@ -86,21 +86,22 @@ Integer read_counter(const nn_core::Metadata& metadata, const std::string& key,
 }  // namespace
 
 void save_checkpoint(const std::string& path, const TrainingState& state) {
-  if (!state.model || !state.ema_model) {
-    throw std::invalid_argument("save_checkpoint " + path + ": model and ema_model must be set");
+  if (!state.model || !state.ema_model || state.ema_state.tensors.empty()) {
+    throw std::invalid_argument("save_checkpoint " + path +
+                                ": model, ema_model and ema_state must be set");
   }
   nn_core::Checkpoint file;
   put_prefixed("model.", state.model->state_dict(), file.tensors);
-  put_prefixed("ema.", state.ema_model->state_dict(), file.tensors);
+  put_prefixed("ema.", state.ema_state.tensors, file.tensors);
   put_prefixed("optimizer.", state.optimizer_state.tensors, file.tensors);
   file.tensors["normalizer.obs.scale"] = row_tensor(state.normalizer.obs.scale());
   file.tensors["normalizer.obs.offset"] = row_tensor(state.normalizer.obs.offset());
   file.tensors["normalizer.action.scale"] = row_tensor(state.normalizer.action.scale());
   file.tensors["normalizer.action.offset"] = row_tensor(state.normalizer.action.offset());
   file.metadata = config_to_metadata(state.config);
-  for (const auto& entry : state.optimizer_state.metadata) {
-    file.metadata["optimizer." + entry.first] = entry.second;
-  }
+  put_prefixed("optimizer.", state.optimizer_state.metadata, file.metadata);
+  put_prefixed("ema.", state.ema_state.metadata, file.metadata);
+  put_prefixed("model.", state.model->extra_state(), file.metadata);
   file.metadata["format"] = kFormat;
   file.metadata["train.epoch"] = std::to_string(state.epoch);
   file.metadata["train.step"] = std::to_string(state.step);
@@ -120,7 +121,18 @@ TrainingState load_checkpoint(const std::string& path) {
   state.normalizer.obs = read_normalizer(file.tensors, "obs", state.config.obs_dim, path);
   state.normalizer.action = read_normalizer(file.tensors, "action", state.config.action_dim, path);
   state.model = read_model(file.tensors, "model.", state.config, path);
+  try {
+    state.model->load_extra_state(take_prefixed("model.", file.metadata));
+  } catch (const std::invalid_argument& error) {
+    throw std::invalid_argument(path + ": model.* generator metadata: " + error.what());
+  }
   state.ema_model = read_model(file.tensors, "ema.", state.config, path);
+  state.ema_state = {take_prefixed("ema.", file.tensors), take_prefixed("ema.", file.metadata)};
+  try {
+    nn_core::EMAModel(*state.ema_model).load_state_dict(state.ema_state);  // validates the step
+  } catch (const std::invalid_argument& error) {
+    throw std::invalid_argument(path + ": ema.* state: " + error.what());
+  }
   state.optimizer_state.tensors = take_prefixed("optimizer.", file.tensors);
   state.optimizer_state.metadata = take_prefixed("optimizer.", file.metadata);
   state.epoch = read_counter<int>(file.metadata, "train.epoch", path);

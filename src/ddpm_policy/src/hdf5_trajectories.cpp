@@ -1,46 +1,13 @@
 #include "ddpm_policy/hdf5_trajectories.hpp"
 
-#include <hdf5.h>
-
 #include <algorithm>
 #include <stdexcept>
 #include <utility>
 
+#include "ddpm_policy/hdf5_handle.hpp"
+
 namespace ddpm_policy {
 namespace {
-
-/// Owns one HDF5 identifier and closes it with the matching H5*close.
-class Handle {
- public:
-  Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
-  Handle(const Handle&) = delete;
-  Handle& operator=(const Handle&) = delete;
-  ~Handle() {
-    if (id_ >= 0) close_(id_);
-  }
-  hid_t get() const { return id_; }
-  bool valid() const { return id_ >= 0; }
-
- private:
-  hid_t id_;
-  herr_t (*close_)(hid_t);
-};
-
-/// Silences HDF5's default error printing while a file is read; the reader reports errors itself.
-class QuietErrors {
- public:
-  QuietErrors() {
-    H5Eget_auto2(H5E_DEFAULT, &function_, &data_);
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  }
-  QuietErrors(const QuietErrors&) = delete;
-  QuietErrors& operator=(const QuietErrors&) = delete;
-  ~QuietErrors() { H5Eset_auto2(H5E_DEFAULT, function_, data_); }
-
- private:
-  H5E_auto2_t function_ = nullptr;
-  void* data_ = nullptr;
-};
 
 herr_t collect_demo_name(hid_t, const char* name, const H5L_info_t*, void* names) {
   static_cast<std::vector<std::string>*>(names)->emplace_back(name);
@@ -62,9 +29,9 @@ RowMatrix read_matrix(hid_t group, const std::string& name, const std::string& w
   if (H5Lexists(group, name.c_str(), H5P_DEFAULT) <= 0) {
     throw std::invalid_argument(where + ": missing dataset '" + name + "'");
   }
-  Handle dataset(H5Dopen2(group, name.c_str(), H5P_DEFAULT), H5Dclose);
+  Hdf5Handle dataset(H5Dopen2(group, name.c_str(), H5P_DEFAULT), H5Dclose);
   if (!dataset.valid()) throw std::invalid_argument(where + ": '" + name + "' is not a dataset");
-  Handle space(H5Dget_space(dataset.get()), H5Sclose);
+  Hdf5Handle space(H5Dget_space(dataset.get()), H5Sclose);
   const int rank = H5Sget_simple_extent_ndims(space.get());
   if (rank != 1 && rank != 2) {
     throw std::invalid_argument(where + "/" + name +
@@ -85,7 +52,7 @@ bool read_success(hid_t group, const std::string& where) {
   if (H5Aexists(group, "success") <= 0) {
     throw std::invalid_argument(where + ": missing attribute 'success' (needed to keep successes)");
   }
-  Handle attribute(H5Aopen(group, "success", H5P_DEFAULT), H5Aclose);
+  Hdf5Handle attribute(H5Aopen(group, "success", H5P_DEFAULT), H5Aclose);
   int success = 0;
   if (!attribute.valid() || H5Aread(attribute.get(), H5T_NATIVE_INT, &success) < 0) {
     throw std::invalid_argument(where + ": attribute 'success' is not an integer or boolean");
@@ -96,17 +63,17 @@ bool read_success(hid_t group, const std::string& where) {
 }  // namespace
 
 std::vector<Trajectory> read_hdf5_trajectories(const Hdf5ReadRequest& request) {
-  const QuietErrors quiet;
+  const QuietHdf5Errors quiet;
   const std::string& path = request.path;
   if (H5Fis_hdf5(path.c_str()) <= 0) {
     throw std::invalid_argument(path + ": not a readable HDF5 file");
   }
-  Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  Hdf5Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   if (!file.valid()) throw std::invalid_argument(path + ": cannot open");
   if (H5Lexists(file.get(), "data", H5P_DEFAULT) <= 0) {
     throw std::invalid_argument(path + ": missing group 'data'");
   }
-  Handle data(H5Gopen2(file.get(), "data", H5P_DEFAULT), H5Gclose);
+  Hdf5Handle data(H5Gopen2(file.get(), "data", H5P_DEFAULT), H5Gclose);
   if (!data.valid()) throw std::invalid_argument(path + ": 'data' is not a group");
 
   std::vector<std::string> names;
@@ -122,7 +89,7 @@ std::vector<Trajectory> read_hdf5_trajectories(const Hdf5ReadRequest& request) {
   std::vector<Trajectory> trajectories;
   for (const auto& demo : demos) {
     const std::string where = path + ": data/" + demo.second;
-    Handle group(H5Gopen2(data.get(), demo.second.c_str(), H5P_DEFAULT), H5Gclose);
+    Hdf5Handle group(H5Gopen2(data.get(), demo.second.c_str(), H5P_DEFAULT), H5Gclose);
     if (!group.valid()) throw std::invalid_argument(where + " is not a group");
     if (request.successful_only && !read_success(group.get(), where)) continue;
     Trajectory trajectory;

@@ -91,20 +91,6 @@ nn_core::Tensor to_tensor(const RowMatrix& values, int64_t batch) {
       std::vector<float>(values.data(), values.data() + values.size()));
 }
 
-/// average = decay * average + (1 - decay) * current, parameter by parameter. (nn_core's
-/// EMAModel cannot restart at a saved update count, which an exact resume needs.)
-void update_ema(DiffusionTransformer& average, const DiffusionTransformer& current, double decay) {
-  const std::vector<nn_core::Tensor> targets = average.parameters();
-  const std::vector<nn_core::Tensor> sources = current.parameters();
-  const auto keep = static_cast<float>(decay);
-  for (std::size_t i = 0; i < targets.size(); ++i) {
-    nn_core::Tensor target = targets[i];
-    Eigen::Map<Eigen::ArrayXf> a(target.data(), target.numel());
-    const Eigen::Map<const Eigen::ArrayXf> c(sources[i].data(), sources[i].numel());
-    a = keep * a + (1.0f - keep) * c;
-  }
-}
-
 std::string duration_text(double seconds) {
   const auto total = static_cast<long long>(seconds);
   std::ostringstream out;
@@ -117,12 +103,14 @@ std::string duration_text(double seconds) {
 
 }  // namespace
 
-double ema_decay(const Config& config, int64_t updates) {
-  const int64_t s = updates - config.ema_update_after_step - 1;
-  if (s <= 0) return 0.0;
-  const double decay =
-      1.0 - std::pow(1.0 + static_cast<double>(s) / config.ema_inv_gamma, -config.ema_power);
-  return std::clamp<double>(decay, config.ema_min_decay, config.ema_max_decay);
+nn_core::EMAOptions ema_options(const Config& config) {
+  nn_core::EMAOptions options;
+  options.update_after_step = config.ema_update_after_step;
+  options.inv_gamma = config.ema_inv_gamma;
+  options.power = config.ema_power;
+  options.min_value = config.ema_min_decay;
+  options.max_value = config.ema_max_decay;
+  return options;
 }
 
 float train_step(DiffusionTransformer& model, nn_core::Optimizer& optimizer,
@@ -173,6 +161,12 @@ TrainResult train(const TrainRequest& request) {
     state.ema_model->load_state_dict(state.model->state_dict());
   }
   state.ema_model->eval();
+  nn_core::EMAModel ema(*state.ema_model, ema_options(config));  // DP: starts at the model
+  if (resuming) ema.load_state_dict(state.ema_state);
+  const auto sync_ema = [&state, &ema]() {
+    ema.copy_to(*state.ema_model);
+    state.ema_state = ema.state_dict();
+  };
   result.first_epoch = state.epoch;
 
   const WindowDataset dataset(
@@ -228,7 +222,7 @@ TrainResult train(const TrainRequest& request) {
       const float loss_value =
           train_step(*state.model, optimizer, schedule, obs, actions, generator);
       if (!std::isfinite(loss_value)) throw Diverged(state.step, loss_value);
-      update_ema(*state.ema_model, *state.model, ema_decay(config, state.step));
+      ema.step(*state.model);
       ++state.step;
       epoch_loss += loss_value;
 
@@ -252,11 +246,13 @@ TrainResult train(const TrainRequest& request) {
     const bool checkpoint_due =
         (state.epoch % config.checkpoint_every_epochs == 0) || state.epoch == last_epoch;
     if (!checkpoint_path.empty() && checkpoint_due) {
+      sync_ema();
       state.optimizer_state = optimizer.state_dict();
       save_checkpoint(checkpoint_path, state);
       loss_log.flush();  // the log never lags the checkpoint a resume continues from
     }
   }
+  sync_ema();
   state.optimizer_state = optimizer.state_dict();
   return result;
 }

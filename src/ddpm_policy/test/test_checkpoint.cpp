@@ -76,31 +76,55 @@ TEST(Checkpoint, RoundTripKeepsModelEmaNormaliserAndCounters) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(Checkpoint, ResumedRunMatchesAnUninterruptedOne) {
+TEST(Checkpoint, ResumedRunWithDropoutIsBitIdenticalToAnUninterruptedOne) {
+  // Dropout on the embeddings and in every attention and residual branch: the checkpoint must
+  // carry the generators, the optimiser moments and the EMA's update count.
+  const auto request = [](const std::string& dir) {
+    TrainRequest r = tiny_request(dir, 0.2f);
+    r.config.p_drop_emb = 0.1f;
+    return r;
+  };
   const std::string straight_dir = fresh_dir("straight");
-  const TrainResult straight = train(tiny_request(straight_dir, 0.0f));
+  const TrainResult straight = train(request(straight_dir));
 
   const std::string resumed_dir = fresh_dir("resumed");
-  TrainRequest first_half = tiny_request(resumed_dir, 0.0f);
+  TrainRequest first_half = request(resumed_dir);
   first_half.stop_after_epoch = 2;
-  EXPECT_EQ(train(first_half).state.epoch, 2);
-  TrainRequest second_half = tiny_request(resumed_dir, 0.0f);
+  const TrainResult first = train(first_half);
+  EXPECT_EQ(first.state.epoch, 2);
+  EXPECT_EQ(first.epoch_losses[0], straight.epoch_losses[0]);
+  EXPECT_EQ(first.epoch_losses[1], straight.epoch_losses[1]);
+  TrainRequest second_half = request(resumed_dir);
   second_half.resume = true;
   const TrainResult resumed = train(second_half);
 
   EXPECT_EQ(resumed.first_epoch, 2);
   EXPECT_EQ(resumed.state.step, straight.state.step);
   ASSERT_EQ(resumed.epoch_losses.size(), 2u);
+  EXPECT_EQ(resumed.epoch_losses[0], straight.epoch_losses[2]);
   EXPECT_EQ(resumed.epoch_losses[1], straight.epoch_losses[3]);
   expect_same_weights(*resumed.state.model, *straight.state.model);
   expect_same_weights(*resumed.state.ema_model, *straight.state.ema_model);
+  EXPECT_EQ(resumed.state.ema_state.metadata, straight.state.ema_state.metadata);
+  EXPECT_EQ(resumed.state.model->extra_state(), straight.state.model->extra_state());
+  EXPECT_EQ(resumed.state.optimizer_state.metadata, straight.state.optimizer_state.metadata);
+  for (const auto& [name, tensor] : straight.state.optimizer_state.tensors) {
+    EXPECT_EQ(resumed.state.optimizer_state.tensors.at(name).to_vector(), tensor.to_vector())
+        << name;
+  }
+  std::ifstream straight_log(straight_dir + "/loss.csv"), resumed_log(resumed_dir + "/loss.csv");
+  const std::string straight_text((std::istreambuf_iterator<char>(straight_log)),
+                                  std::istreambuf_iterator<char>());
+  const std::string resumed_text((std::istreambuf_iterator<char>(resumed_log)),
+                                 std::istreambuf_iterator<char>());
+  EXPECT_EQ(resumed_text, straight_text);
 
-  TrainRequest other_periods = tiny_request(resumed_dir, 0.0f);
+  TrainRequest other_periods = request(resumed_dir);
   other_periods.resume = true;
   other_periods.config.log_every_steps = 7;  // bookkeeping may change on resume
   EXPECT_EQ(train(other_periods).state.step, straight.state.step);
 
-  TrainRequest changed = tiny_request(resumed_dir, 0.0f);
+  TrainRequest changed = request(resumed_dir);
   changed.resume = true;
   changed.config.n_emb = 32;
   EXPECT_THAT([&] { train(changed); }, ThrowsMessage<std::invalid_argument>(HasSubstr(
@@ -139,6 +163,25 @@ TEST(Checkpoint, CorruptFilesAreRejectedNamingThePath) {
   nn_core::save_safetensors(reshaped, wrong_shape);
   EXPECT_THAT([&] { load_checkpoint(reshaped); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("ema.* weights")));
+
+  nn_core::Checkpoint no_ema_step = good;
+  no_ema_step.metadata.erase("ema.optimization_step");
+  const std::string stepless = dir + "/stepless.safetensors";
+  nn_core::save_safetensors(stepless, no_ema_step);
+  EXPECT_THAT([&] { load_checkpoint(stepless); },
+              ThrowsMessage<std::invalid_argument>(
+                  HasSubstr(stepless + ": ema.* state: EMAModel::load_state_dict:\n  missing "
+                                       "metadata 'optimization_step'")));
+
+  nn_core::Checkpoint bad_generator = good;
+  ASSERT_EQ(bad_generator.metadata.count("model.drop.generator"), 1u);
+  bad_generator.metadata["model.drop.generator"] = "xoshiro256** 1 2";
+  const std::string garbled = dir + "/garbled.safetensors";
+  nn_core::save_safetensors(garbled, bad_generator);
+  EXPECT_THAT(
+      [&] { load_checkpoint(garbled); },
+      ThrowsMessage<std::invalid_argument>(HasSubstr(
+          garbled + ": model.* generator metadata: load_extra_state:\n  'drop.generator'")));
 
   nn_core::Checkpoint foreign = good;
   foreign.metadata["format"] = "something.else";

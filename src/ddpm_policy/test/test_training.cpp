@@ -11,15 +11,18 @@ namespace {
 using testing::HasSubstr;
 using testing::ThrowsMessage;
 
-TEST(Training, EmaDecayFollowsDiffusionPolicysPowerLaw) {
+TEST(Training, EmaOptionsGiveDiffusionPolicysPowerLaw) {
   const Config config;
-  EXPECT_EQ(ema_decay(config, 0), 0.0);
-  EXPECT_EQ(ema_decay(config, 1), 0.0);
-  EXPECT_NEAR(ema_decay(config, 2), 0.405, 1e-3);      // s = 1
-  EXPECT_NEAR(ema_decay(config, 11), 0.834, 1e-3);     // s = 10
-  EXPECT_NEAR(ema_decay(config, 101), 0.969, 1e-3);    // s = 100
-  EXPECT_NEAR(ema_decay(config, 1001), 0.9944, 1e-4);  // s = 1000
-  EXPECT_EQ(ema_decay(config, 100000000), static_cast<double>(config.ema_max_decay));
+  nn_core::Generator generator(1);
+  const nn_core::Linear model(1, 1, generator);
+  const nn_core::EMAModel ema(model, ema_options(config));
+  EXPECT_EQ(ema.decay_at(0), 0.0);
+  EXPECT_EQ(ema.decay_at(1), 0.0);
+  EXPECT_NEAR(ema.decay_at(2), 0.405, 1e-3);      // s = 1
+  EXPECT_NEAR(ema.decay_at(11), 0.834, 1e-3);     // s = 10
+  EXPECT_NEAR(ema.decay_at(101), 0.969, 1e-3);    // s = 100
+  EXPECT_NEAR(ema.decay_at(1001), 0.9944, 1e-4);  // s = 1000
+  EXPECT_EQ(ema.decay_at(100000000), static_cast<double>(config.ema_max_decay));
 }
 
 std::vector<Trajectory> two_episodes() {

@@ -58,7 +58,7 @@ TEST(Generator, SavedStateContinuesTheStreamExactly) {
 TEST(Generator, MalformedStatesAreRejectedAndChangeNothing) {
   nn_core::Generator g(3);
   const std::string before = g.state();
-  for (const std::string bad :
+  for (const std::string& bad :
        {std::string(""), std::string("xoshiro256** 1 2 3"), std::string("pcg 1 2 3 4 -"),
         std::string("xoshiro256** 0 0 0 0 -"), std::string("xoshiro256** 1 2 3 4 -  extra"),
         std::string("xoshiro256** 1 2 3 4 3f80"), std::string("xoshiro256** 1 2 3 4 zz")}) {

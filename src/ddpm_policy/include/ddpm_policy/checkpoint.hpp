@@ -4,7 +4,9 @@
 //
 // Tensor names: "model.<param>", "ema.<param>", "optimizer.<state>",
 // "normalizer.{obs,action}.{scale,offset}". Metadata: "format", "config.<field>",
-// "train.epoch", "train.step", "optimizer.<entry>".
+// "train.epoch", "train.step", "optimizer.<entry>", "ema.optimization_step" and
+// "model.<generator>" (the training model's dropout generators, Module::extra_state), so a
+// resumed run continues bit-identically, dropout included.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -22,18 +24,22 @@ struct TrainingState {
   Config config;
   PolicyNormalizer normalizer;
   std::shared_ptr<DiffusionTransformer> model;
-  std::shared_ptr<DiffusionTransformer> ema_model;
+  std::shared_ptr<DiffusionTransformer> ema_model;  ///< the averaged weights the policy runs
+  /// nn_core::EMAModel::state_dict(): the averaged weights (the values of ema_model) and the
+  /// update count the average restarts at.
+  nn_core::Checkpoint ema_state;
   nn_core::Checkpoint optimizer_state;  ///< Optimizer::state_dict(); may be empty
   int epoch = 0;                        ///< epochs completed
   int64_t step = 0;                     ///< optimiser steps taken
 };
 
-/// Writes `state` to `path` atomically (temp file + rename).
+/// Writes `state` to `path` atomically (temp file + rename). Throws std::invalid_argument if
+/// model, ema_model or ema_state is missing.
 void save_checkpoint(const std::string& path, const TrainingState& state);
 
 /// Reads and validates a checkpoint. Throws std::invalid_argument starting with `path` for a
 /// corrupt file (nn_core's safetensors checks), a wrong format tag, a missing or mis-shaped
-/// tensor, or an invalid config.
+/// tensor, missing or malformed EMA or generator state, or an invalid config.
 TrainingState load_checkpoint(const std::string& path);
 
 /// The deployable policy from a checkpoint: the EMA model behind the configured sampler, inside

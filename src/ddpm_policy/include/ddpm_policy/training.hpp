@@ -39,9 +39,9 @@ class Diverged : public std::runtime_error {
   float loss;
 };
 
-/// The EMA decay of update number `updates` (0-based), DP EMAModel.get_decay:
-/// s = updates - update_after_step - 1; 0 if s <= 0, else clamp(1 - (1 + s / inv_gamma)^-power).
-double ema_decay(const Config& config, int64_t updates);
+/// The config's EMA fields as nn_core::EMAModel options (DP EMAModel.get_decay:
+/// s = updates - update_after_step - 1; 0 if s <= 0, else clamp(1 - (1 + s / inv_gamma)^-power)).
+nn_core::EMAOptions ema_options(const Config& config);
 
 /// One optimiser step on a batch of normalised windows, obs (B*To, Do) and actions (B*Tp, Da):
 /// draws t ~ U{0..K-1} and eps ~ N(0, I), forms x_t, and runs forward, epsilon-MSE, backward and
@@ -51,10 +51,10 @@ float train_step(DiffusionTransformer& model, nn_core::Optimizer& optimizer,
                  nn_core::Generator& generator);
 
 /// Runs the training loop. Deterministic given config.seed: batch order, diffusion steps and
-/// noise are drawn from a generator derived from (seed, epoch), so a resumed run without dropout
-/// continues exactly where an uninterrupted one would be (nn_core's dropout modules keep their
-/// own generators, which a checkpoint does not capture). Throws std::invalid_argument on bad input,
-/// Diverged on a non-finite loss.
+/// noise are drawn from a generator derived from (seed, epoch), and the checkpoint keeps the
+/// optimiser moments, the EMA with its update count and the dropout generators, so a run resumed
+/// at an epoch boundary is bit-identical to an uninterrupted one. Throws std::invalid_argument
+/// on bad input, Diverged on a non-finite loss.
 TrainResult train(const TrainRequest& request);
 
 }  // namespace ddpm_policy
