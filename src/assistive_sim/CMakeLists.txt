@@ -33,8 +33,12 @@ add_library(assistive_sim
   src/env.cpp
   src/fcl_body.cpp
   src/feeding_task.cpp
+  src/human_preferences.cpp
+  src/human_rig.cpp
   src/multibody_instance.cpp
+  src/particle_set.cpp
   src/props.cpp
+  src/robot_rig.cpp
   src/scripted_feeding_controller.cpp
   src/static_body.cpp
   src/task_registry.cpp

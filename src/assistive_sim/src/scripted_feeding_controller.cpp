@@ -9,17 +9,15 @@ namespace assistive_sim {
 
 ScriptedFeedingController::ScriptedFeedingController(std::shared_ptr<const FeedingAssets> assets,
                                                      const ScriptedFeedingConfig& config)
-    : assets_(std::move(assets)), config_(config), data_(assets_->kinematics) {
-  const jaco_model::Model& model = assets_->kinematics;
-  q_ = Eigen::VectorXd::Zero(model.nq);
-  arm_q_index_.assign(7, -1);
-  for (int k = 0; k < model.nq; ++k) {
-    const int joint = assets_->kinematics_to_robot_joint[k];
-    for (int a = 0; a < 7; ++a) {
-      if (assets_->arm_joints[a] == joint) arm_q_index_[a] = k;
-    }
-    for (int finger : assets_->finger_joints) {
-      if (finger == joint) q_[k] = assets_->config.finger_opening;
+    : assets_(std::move(assets)),
+      config_(config),
+      data_(assets_->robot.kinematics),
+      arm_q_index_(assets_->robot.arm_kinematics_index) {
+  const RobotRig& rig = assets_->robot;
+  q_ = Eigen::VectorXd::Zero(rig.kinematics.nq);
+  for (int k = 0; k < rig.kinematics.nq; ++k) {
+    for (int finger : rig.finger_joints) {
+      if (finger == rig.kinematics_to_robot_joint[k]) q_[k] = rig.finger_opening;
     }
   }
 }
@@ -36,10 +34,10 @@ Eigen::VectorXd ScriptedFeedingController::act(const Eigen::VectorXd& observatio
         std::to_string(observation.size()));
   }
   for (int a = 0; a < 7; ++a) q_[arm_q_index_[a]] = observation[10 + a];
-  const jaco_model::Model& model = assets_->kinematics;
+  const RobotRig& rig = assets_->robot;
   const jaco_model::Matrix6Xd& jacobian =
-      jaco_model::frame_jacobian(model, data_, q_, assets_->spoon_frame);
-  const Eigen::Isometry3d& spoon = data_.frame_poses[assets_->spoon_frame];
+      jaco_model::frame_jacobian(rig.kinematics, data_, q_, rig.tool_frame);
+  const Eigen::Isometry3d& spoon = data_.frame_poses[rig.tool_frame];
   if (!has_reference_) {
     reference_orientation_ = spoon.linear();
     has_reference_ = true;
@@ -74,7 +72,8 @@ Eigen::VectorXd ScriptedFeedingController::act(const Eigen::VectorXd& observatio
       j * j.transpose() +
       config_.damping * config_.damping * Eigen::Matrix<double, 6, 6>::Identity();
   const Eigen::Matrix<double, 7, 1> dq = j.transpose() * jjt.ldlt().solve(error);
-  const double per_step = assets_->config.action_multiplier * assets_->config.frame_skip;
+  const double per_step =
+      assets_->config.gains.action_multiplier * assets_->config.gains.frame_skip;
   return (dq / per_step).cwiseMax(-1.0).cwiseMin(1.0);
 }
 

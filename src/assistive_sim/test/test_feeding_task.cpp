@@ -21,7 +21,7 @@ TEST_F(FeedingTaskTest, ObservationFollowsTheReferenceLayoutInTheRobotFrame) {
   task.reset(1001, obs);
   ASSERT_EQ(obs.size(), 25);
   EXPECT_TRUE(task.start_pose_collision_free());
-  const Eigen::Isometry3d to_robot = assets_->robot_base.inverse();
+  const Eigen::Isometry3d to_robot = assets_->robot.base.inverse();
   const Eigen::Isometry3d spoon = to_robot * task.spoon_pose();
   EXPECT_LT((obs.segment<3>(0) - spoon.translation()).norm(), 1e-9);
   const Eigen::Quaterniond q(obs[6], obs[3], obs[4], obs[5]);  // stored x, y, z, w
@@ -33,7 +33,7 @@ TEST_F(FeedingTaskTest, ObservationFollowsTheReferenceLayoutInTheRobotFrame) {
   for (int a = 0; a < 7; ++a) {
     EXPECT_GE(obs[10 + a], -M_PI);
     EXPECT_LT(obs[10 + a], M_PI);
-    const double measured = task.robot().joint_position(assets_->arm_joints[a]);
+    const double measured = task.robot().joint_position(assets_->robot.arm_joints[a]);
     EXPECT_NEAR(std::remainder(obs[10 + a] - measured, 2 * M_PI), 0.0, 1e-9);
   }
   EXPECT_NEAR(Eigen::Vector4d(obs.segment<4>(20)).norm(), 1.0, 1e-9);
