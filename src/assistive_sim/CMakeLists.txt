@@ -26,6 +26,7 @@ endif()
 
 add_library(assistive_sim
   src/base_placement.cpp
+  src/bed_bathing_task.cpp
   src/bed_scene.cpp
   src/body_description.cpp
   src/bullet_shapes.cpp
@@ -87,6 +88,7 @@ if(BUILD_TESTING)
   include(GoogleTest)
   add_executable(test_assistive_sim
     test/test_base_placement.cpp
+    test/test_bed_bathing_task.cpp
     test/test_bed_scene.cpp
     test/test_body_description.cpp
     test/test_collision_queries.cpp

@@ -1,6 +1,7 @@
 #include "assistive_sim/props.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace assistive_sim::props {
 namespace {
@@ -127,6 +128,44 @@ LinkDescription spoon() {
   link.com_frame = bowl_centre * at(0, -0.03, 0.004);
   link.com_frame.linear() = Eigen::Matrix3d::Identity();
   link.principal_inertia = box_inertia(link.mass, Eigen::Vector3d(0.046, 0.12, 0.02));
+  return link;
+}
+
+namespace {
+const Eigen::Vector3d kWiperHandle(0.04, 0.04, 0.06), kWiperPlate(0.10, 0.05, 0.01),
+    kWiperCloth(0.09, 0.04, 0.005);  // wiper.urdf box sizes, m
+constexpr double kWiperLinkMass = 0.1;  // kg, each of the three links
+}  // namespace
+
+Eigen::Isometry3d wiper_cloth_frame() {
+  return at(0, 0, -0.039);
+}
+
+LinkDescription wiper() {
+  LinkDescription link;
+  link.name = "wiper";
+  link.mass = 3 * kWiperLinkMass;
+  link.collision.push_back(Shape::box(kWiperHandle, at(0, 0, -0.01)));
+  link.collision.push_back(Shape::box(kWiperPlate, at(0, 0, -0.035)));
+  link.collision.push_back(Shape::box(kWiperCloth, wiper_cloth_frame()));
+  // Each box's inertia about its own centre plus its offset from the common centre of mass.
+  const double centre_z = (-0.01 - 0.035 - 0.039) / 3.0;
+  link.com_frame = at(0, 0, centre_z);
+  Eigen::Vector3d inertia = Eigen::Vector3d::Zero();
+  const std::pair<Eigen::Vector3d, double> boxes[] = {
+      {kWiperHandle, -0.01}, {kWiperPlate, -0.035}, {kWiperCloth, -0.039}};
+  for (const auto& [size, z] : boxes) {
+    const double d2 = (z - centre_z) * (z - centre_z);
+    inertia += box_inertia(kWiperLinkMass, size) + kWiperLinkMass * Eigen::Vector3d(d2, d2, 0);
+  }
+  link.principal_inertia = inertia;
+  return link;
+}
+
+LinkDescription wiper_cloth() {
+  LinkDescription link;
+  link.name = "wiper_cloth";
+  link.collision.push_back(Shape::box(kWiperCloth, Eigen::Isometry3d::Identity()));
   return link;
 }
 

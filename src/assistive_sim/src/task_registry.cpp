@@ -2,18 +2,23 @@
 
 #include <stdexcept>
 
+#include "assistive_sim/bed_bathing_task.hpp"
 #include "assistive_sim/feeding_task.hpp"
 
 namespace assistive_sim {
 
 std::vector<std::string> registered_tasks() {
-  return {"feeding"};
+  return {"feeding", "bed_bathing"};
 }
 
 TaskFactory task_factory(const std::string& name) {
   if (name == "feeding") {
     std::shared_ptr<const FeedingAssets> assets = FeedingAssets::load();
     return [assets] { return std::make_unique<FeedingTask>(assets); };
+  }
+  if (name == "bed_bathing") {
+    std::shared_ptr<const BedBathingAssets> assets = BedBathingAssets::load();
+    return [assets] { return std::make_unique<BedBathingTask>(assets); };
   }
   std::string known;
   for (const std::string& task : registered_tasks()) known += (known.empty() ? "" : ", ") + task;

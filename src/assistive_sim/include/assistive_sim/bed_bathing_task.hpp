@@ -1,0 +1,158 @@
+#pragma once
+// Assistive Gym's BedBathingJaco-v1 (assistive_gym.md §2.3): a person lies on the bed; the Jaco,
+// placed beside the bed by the base-pose search, carries a wiper and must wipe the bathing target
+// points on the person's right upper arm and forearm with its cloth.
+#include <human_model/impairment.hpp>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "assistive_sim/base_placement.hpp"
+#include "assistive_sim/bed_scene.hpp"
+#include "assistive_sim/human_preferences.hpp"
+#include "assistive_sim/human_rig.hpp"
+#include "assistive_sim/robot_rig.hpp"
+#include "assistive_sim/task.hpp"
+
+namespace assistive_sim {
+
+/// Every constant of the task, with its source.
+struct BedBathingConfig {
+  RobotGains gains;              // jaco.py defaults (kp 0.05, force 1): bed_bathing.py sets none
+  double finger_opening = 1.10;  // rad, §4.3 wiper
+  BedSceneConfig bed;            // bed_bathing.py scene: its defaults are Bed Bathing's
+  // Start pose and base search (§2.3)
+  Eigen::Vector3d start_position{-0.6, 0.2, 1.0};  // end effector, world
+  double start_jitter = 0.05;                      // m, U(+-) per axis
+  int base_candidates = 50;
+  // Impairment 'random': none, limits, weakness or tremor. Limits scale the joint limits of the
+  // pose; weakness changes nothing here; a drawn tremor is not simulated yet (README).
+  std::vector<human_model::ImpairmentKind> impairments = {
+      human_model::ImpairmentKind::kNone, human_model::ImpairmentKind::kLimits,
+      human_model::ImpairmentKind::kWeakness, human_model::ImpairmentKind::kTremor};
+  double wipe_radius = 0.025;  // m, a target within this of a cloth contact is cleaned
+  int cloth_contacts = 8;      // FCL contact points asked per cloth-link pair
+  // config.ini [bed_bathing]
+  double distance_weight = 1.0;
+  double action_weight = 0.01;
+  double wiping_reward_weight = 5.0;     // per target cleaned
+  double task_success_threshold = 0.3;   // share of the targets cleaned
+  HumanPreferenceWeights preferences;    // config.ini [human_preferences]
+
+  /// Targets to clean for success: ceil(threshold x targets), 39 of 129 (male), 28 of 91.
+  int success_count(int targets) const;
+};
+
+/// Observation layout (indices into the 24-d vector, robot base frame; §1.5).
+struct BedBathingObservation {
+  static constexpr int kClothPose = 0;   // cloth (wiper link 1) position (3), quaternion x y z w (4)
+  static constexpr int kJoints = 7;      // Jaco joints 1..7, wrapped to [-pi, pi)
+  static constexpr int kShoulder = 14;   // right shoulder (human link 5) position
+  static constexpr int kElbow = 17;      // right elbow (link 7) position
+  static constexpr int kWrist = 20;      // right wrist (link 9) position
+  static constexpr int kToolForce = 23;  // wiper contact normal force with anything, N
+  static constexpr int kSize = 24;
+};
+
+/// What one step measured, from which its reward terms follow.
+struct BedBathingMeasures {
+  double tool_distance = 0.0;       // m, signed wiper-person distance (< 0 penetrating)
+  double action_norm = 0.0;         // |a| of the unclipped action
+  int targets_cleaned = 0;          // targets cleaned this step
+  double end_effector_speed = 0.0;  // m/s
+  double robot_force = 0.0;         // N, robot arm on the person (the non-target force)
+  double tool_force = 0.0;          // N, wiper on the person
+};
+
+/// bed_bathing.py's reward as weighted terms: "distance", "action", "wiping" and the five
+/// human-preference terms. Written into `terms` (cleared first).
+void bed_bathing_reward_terms(const BedBathingConfig& config, const BedBathingMeasures& measures,
+                              std::vector<RewardTerm>& terms);
+
+/// The wiping predicate on given contact points: marks every uncleaned target within `radius` of
+/// any of `contacts` (the code does not ask which human link was touched) and returns how many
+/// it marked. `cleaned` has one entry per target. Throws std::invalid_argument on a size mismatch
+/// or a radius <= 0.
+int clean_targets(const std::vector<Eigen::Vector3d>& contacts,
+                  const std::vector<Eigen::Vector3d>& targets, double radius,
+                  std::vector<bool>& cleaned);
+
+/// Contact points (FCL, world) between every link of `cloth` and every link of `human`, at most
+/// `max_per_pair` per pair; `out` is overwritten.
+void body_contact_points(const FclBody& cloth, const FclBody& human, int max_per_pair,
+                         std::vector<Eigen::Vector3d>& out);
+
+/// Signed distance between two FCL bodies: the smallest surface distance, or minus the deepest
+/// penetration when they overlap (PyBullet getClosestPoints' distance).
+double signed_body_distance(const FclBody& a, const FclBody& b);
+
+/// The read-only descriptions every Bed Bathing env shares.
+struct BedBathingAssets {
+  static std::shared_ptr<const BedBathingAssets> load(const BedBathingConfig& config = {});
+
+  BedBathingConfig config;
+  RobotRig robot;  // tool link "wiper"
+  HumanRigs humans;
+  std::shared_ptr<const BedFurniture> furniture;
+  std::shared_ptr<const FclShapes> wiper_fcl, cloth_fcl;
+};
+
+class BedBathingTask final : public Task {
+ public:
+  explicit BedBathingTask(std::shared_ptr<const BedBathingAssets> assets);
+  ~BedBathingTask() override;
+
+  const std::string& name() const override;
+  int observation_size() const override { return BedBathingObservation::kSize; }
+  int action_size() const override { return 7; }
+  void reset(std::uint64_t seed, Eigen::VectorXd& observation) override;
+  double step(const Eigen::VectorXd& action, Eigen::VectorXd& observation, StepInfo& info) override;
+
+  /// Cleans the episode's uncleaned targets within config.wipe_radius of `contacts` (world) and
+  /// returns how many; step() calls it with the cloth's contacts with the person. Tests construct
+  /// contacts with it (valid after reset()).
+  int wipe(const std::vector<Eigen::Vector3d>& contacts);
+
+  /// Read access for tests and the scripted controller (valid after reset()).
+  const BedBathingAssets& assets() const { return *assets_; }
+  Eigen::Vector3d landmark(human_model::Landmark landmark) const;  // world
+  const std::vector<Eigen::Vector3d>& targets() const { return targets_; }  // world
+  const std::vector<bool>& cleaned() const { return cleaned_; }
+  int cleaned_count() const { return cleaned_count_; }
+  Eigen::Isometry3d tool_pose() const;   // wiper tool frame, world
+  Eigen::Isometry3d cloth_pose() const;  // world
+  const BasePlacementResult& base_placement() const { return base_; }
+  const human_model::Impairment& impairment() const { return impairment_; }
+  int sex() const { return sex_; }
+  MultiBodyInstance& robot();
+
+ private:
+  struct Scene;
+  enum Entity { kRobot = 0, kTool, kHuman, kFurniture, kGround };
+  void observe(Eigen::VectorXd& observation);
+
+  std::shared_ptr<const BedBathingAssets> assets_;
+  BulletShapes robot_shapes_;
+  BedFurnitureShapes furniture_shapes_;
+  std::unique_ptr<BulletShapes> human_com_shapes_[2];  // for settling
+  std::unique_ptr<HumanColliders> human_colliders_[2];
+  FclBody wiper_fcl_, cloth_fcl_;
+  jaco_model::Data kinematics_data_;
+  std::unique_ptr<Scene> scene_;
+
+  // Episode state.
+  int sex_ = 0;
+  human_model::Impairment impairment_;
+  BasePlacementResult base_;
+  SettledHuman settled_;
+  std::vector<Eigen::Vector3d> targets_;  // world; the frozen arm does not move
+  std::vector<bool> cleaned_;
+  int cleaned_count_ = 0;
+  double tool_total_force_ = 0.0;
+  // Scratch buffers, reused every step.
+  Eigen::VectorXd arm_target_;
+  std::vector<Eigen::Isometry3d> tool_poses_;
+  std::vector<Eigen::Vector3d> contacts_;
+};
+
+}  // namespace assistive_sim

@@ -1,0 +1,335 @@
+#include "assistive_sim/bed_bathing_task.hpp"
+
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <algorithm>
+#include <cmath>
+#include <human_model/joint_index.hpp>
+#include <human_model/pose.hpp>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "assistive_sim/observation.hpp"
+#include "assistive_sim/props.hpp"
+
+namespace assistive_sim {
+namespace {
+
+const std::string kName = "bed_bathing";
+
+// Collision groups: the robot (arm and wiper) touches everything; the static scene (ground,
+// furniture, the frozen person) only the robot.
+constexpr int kGroupRobot = 1, kGroupStatic = 2;
+constexpr int kMaskAll = -1;
+
+}  // namespace
+
+int BedBathingConfig::success_count(int targets) const {
+  return static_cast<int>(std::ceil(task_success_threshold * targets - 1e-9));
+}
+
+void bed_bathing_reward_terms(const BedBathingConfig& config, const BedBathingMeasures& measures,
+                              std::vector<RewardTerm>& terms) {
+  terms.clear();
+  terms.push_back({"distance", -config.distance_weight * measures.tool_distance});
+  terms.push_back({"action", -config.action_weight * measures.action_norm});
+  terms.push_back({"wiping", config.wiping_reward_weight * measures.targets_cleaned});
+  HumanPreferenceInputs preference;
+  preference.end_effector_speed = measures.end_effector_speed;
+  preference.nontarget_force = measures.robot_force;  // total - tool (env.py, BedBathing)
+  preference.tool_force = measures.tool_force;
+  append_human_preference_terms(config.preferences, preference, terms);
+}
+
+int clean_targets(const std::vector<Eigen::Vector3d>& contacts,
+                  const std::vector<Eigen::Vector3d>& targets, double radius,
+                  std::vector<bool>& cleaned) {
+  if (cleaned.size() != targets.size()) {
+    throw std::invalid_argument("clean_targets: cleaned: wrong size: expected " +
+                                std::to_string(targets.size()) + " (one per target), got " +
+                                std::to_string(cleaned.size()));
+  }
+  if (!(radius > 0)) {
+    throw std::invalid_argument("clean_targets: radius must be > 0 (got " +
+                                std::to_string(radius) + ")");
+  }
+  const double radius2 = radius * radius;
+  int count = 0;
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    if (cleaned[t]) continue;
+    for (const Eigen::Vector3d& contact : contacts) {
+      if ((contact - targets[t]).squaredNorm() < radius2) {
+        cleaned[t] = true;
+        ++count;
+        break;
+      }
+    }
+  }
+  return count;
+}
+
+void body_contact_points(const FclBody& cloth, const FclBody& human, int max_per_pair,
+                         std::vector<Eigen::Vector3d>& out) {
+  if (max_per_pair < 1) {
+    throw std::invalid_argument("body_contact_points: max_per_pair must be >= 1 (got " +
+                                std::to_string(max_per_pair) + ")");
+  }
+  out.clear();
+  const fcl::CollisionRequestd request(static_cast<std::size_t>(max_per_pair), true);
+  for (const auto& a : cloth.objects()) {
+    if (!cloth.link_enabled(a.link)) continue;
+    for (const auto& b : human.objects()) {
+      if (!human.link_enabled(b.link) || !a.object.getAABB().overlap(b.object.getAABB())) continue;
+      fcl::CollisionResultd result;
+      fcl::collide(&a.object, &b.object, request, result);
+      for (std::size_t c = 0; c < result.numContacts(); ++c) out.push_back(result.getContact(c).pos);
+    }
+  }
+}
+
+double signed_body_distance(const FclBody& a, const FclBody& b) {
+  const fcl::CollisionRequestd contact_request(1, true);
+  double deepest = 0.0;
+  bool overlap = false;
+  for (const auto& x : a.objects()) {
+    if (!a.link_enabled(x.link)) continue;
+    for (const auto& y : b.objects()) {
+      if (!b.link_enabled(y.link) || !x.object.getAABB().overlap(y.object.getAABB())) continue;
+      fcl::CollisionResultd result;
+      if (fcl::collide(&x.object, &y.object, contact_request, result) == 0) continue;
+      overlap = true;
+      deepest = std::max(deepest, result.getContact(0).penetration_depth);
+    }
+  }
+  if (overlap) return -deepest;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const auto& x : a.objects()) {
+    if (!a.link_enabled(x.link)) continue;
+    for (const auto& y : b.objects()) {
+      if (!b.link_enabled(y.link)) continue;
+      fcl::DistanceRequestd request;
+      fcl::DistanceResultd result;
+      nearest = std::min(nearest, fcl::distance(&x.object, &y.object, request, result));
+    }
+  }
+  return nearest;
+}
+
+std::shared_ptr<const BedBathingAssets> BedBathingAssets::load(const BedBathingConfig& config) {
+  auto assets = std::make_shared<BedBathingAssets>();
+  assets->config = config;
+  RobotRigOptions options;
+  options.tool = jaco_model::jaco::Tool::kWiper;
+  options.tool_link = props::wiper();
+  options.tool_name = "wiper";
+  options.placement = jaco_model::jaco::Task::kBedBathing;
+  options.finger_opening = config.finger_opening;
+  assets->robot = RobotRig::load(options);
+  assets->humans = HumanRigs::load();
+  assets->furniture = BedFurniture::make();
+  assets->wiper_fcl = std::make_shared<const FclShapes>(
+      props::single_link_body("wiper", props::wiper()));
+  assets->cloth_fcl = std::make_shared<const FclShapes>(
+      props::single_link_body("wiper_cloth", props::wiper_cloth()));
+  return assets;
+}
+
+struct BedBathingTask::Scene {
+  explicit Scene(const WorldConfig& config) : world(config) {}
+  World world;
+  std::unique_ptr<BedFurnitureInstance> furniture;
+  std::unique_ptr<StaticBody> human;
+  std::unique_ptr<MultiBodyInstance> robot;
+};
+
+BedBathingTask::BedBathingTask(std::shared_ptr<const BedBathingAssets> assets)
+    : assets_(std::move(assets)),
+      robot_shapes_(assets_->robot.body, true),
+      furniture_shapes_(*assets_->furniture),
+      wiper_fcl_(assets_->wiper_fcl),
+      cloth_fcl_(assets_->cloth_fcl),
+      kinematics_data_(assets_->robot.kinematics) {
+  for (int s = 0; s < 2; ++s) {
+    const HumanRig& rig = assets_->humans.rigs[s];
+    human_com_shapes_[s] = std::make_unique<BulletShapes>(rig.description, true);
+    human_colliders_[s] = std::make_unique<HumanColliders>(rig);
+  }
+}
+
+BedBathingTask::~BedBathingTask() = default;
+
+const std::string& BedBathingTask::name() const {
+  return kName;
+}
+
+MultiBodyInstance& BedBathingTask::robot() {
+  if (!scene_) throw std::logic_error("BedBathingTask: reset() first");
+  return *scene_->robot;
+}
+
+Eigen::Vector3d BedBathingTask::landmark(human_model::Landmark landmark) const {
+  if (!scene_) throw std::logic_error("BedBathingTask: reset() first");
+  return assets_->humans.rigs[sex_].landmark(landmark, settled_.link_poses);
+}
+
+Eigen::Isometry3d BedBathingTask::tool_pose() const {
+  if (!scene_) throw std::logic_error("BedBathingTask: reset() first");
+  return scene_->robot->link_pose(assets_->robot.tool_link);
+}
+
+Eigen::Isometry3d BedBathingTask::cloth_pose() const {
+  return tool_pose() * props::wiper_cloth_frame();
+}
+
+int BedBathingTask::wipe(const std::vector<Eigen::Vector3d>& contacts) {
+  if (!scene_) throw std::logic_error("BedBathingTask: reset() first");
+  const int count = clean_targets(contacts, targets_, assets_->config.wipe_radius, cleaned_);
+  cleaned_count_ += count;
+  return count;
+}
+
+void BedBathingTask::reset(std::uint64_t seed, Eigen::VectorXd& observation) {
+  const BedBathingConfig& c = assets_->config;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+
+  // The person: sex, impairment ('random'), the supine pose with its joint noise.
+  sex_ = HumanRigs::draw(rng);
+  const HumanRig& rig = assets_->humans.rigs[sex_];
+  HumanColliders& colliders = *human_colliders_[sex_];
+  human_model::ImpairmentRequest impairment_request;
+  impairment_request.choices = c.impairments;
+  impairment_request.controllable_joints.assign(human_model::kRightArmJoints.begin(),
+                                                human_model::kRightArmJoints.end());
+  impairment_ = human_model::draw_impairment(impairment_request, rng);
+  const human_model::JointLimits limits =
+      human_model::scaled_limits(rig.body, impairment_.limit_scale);
+  const human_model::Configuration pose =
+      human_model::supine_bed_pose(rig.body, limits, c.bed.human_base_position, rng);
+
+  // 100 steps at gravity -1 with the motors off (a world of its own), then frozen.
+  Eigen::VectorXd description_q =
+      Eigen::VectorXd::Zero(static_cast<Eigen::Index>(rig.description.joints.size()));
+  for (int i = 0; i < human_model::kNumJoints; ++i) description_q[rig.joint_of[i]] = pose.q[i];
+  settle_supine_human(*assets_->furniture, furniture_shapes_, c.bed, rig.description,
+                      *human_com_shapes_[sex_], pose.base.transform(), description_q, settled_);
+  colliders.fcl.set_link_poses(settled_.link_poses);
+  targets_.resize(rig.body.bathing_targets.size());
+  for (std::size_t t = 0; t < targets_.size(); ++t) {
+    const human_model::TargetPoint& target = rig.body.bathing_targets[t];
+    targets_[t] = settled_.link_poses[rig.description_link(target.link)] * target.position;
+  }
+  cleaned_.assign(targets_.size(), false);
+  cleaned_count_ = 0;
+
+  // The robot: base-pose search on the start pose and the arm landmarks (§2.3).
+  const RobotRig& robot_rig = assets_->robot;
+  BasePlacementRequest request;
+  request.frame = robot_rig.ik_frame;
+  request.q_seed = robot_rig.nominal_kinematics_q();
+  request.nominal_position = robot_rig.base.translation();
+  request.candidates = c.base_candidates;
+  request.start_pose = robot_rig.ik_target;
+  request.start_pose.translation() = c.start_position;
+  for (int a = 0; a < 3; ++a) request.start_pose.translation()[a] += c.start_jitter * unit(rng);
+  using human_model::Landmark;
+  for (Landmark goal : {Landmark::kRightShoulder, Landmark::kRightElbow, Landmark::kRightWrist}) {
+    request.goals.push_back(rig.landmark(goal, settled_.link_poses));
+  }
+  request.seed = rng();
+  find_base_placement(robot_rig.kinematics, kinematics_data_, request, base_);
+
+  // The task's world: bed, nightstand (sharing the base offset), the frozen person, the robot.
+  scene_.reset();
+  scene_ = std::make_unique<Scene>(WorldConfig{});
+  World& world = scene_->world;
+  BedSceneTags tags;
+  tags.ground_entity = kGround;
+  tags.furniture_entity = kFurniture;
+  tags.human_entity = kHuman;
+  tags.static_group = kGroupStatic;
+  tags.static_mask = kGroupRobot;
+  scene_->furniture = std::make_unique<BedFurnitureInstance>(world, *assets_->furniture,
+                                                             furniture_shapes_, c.bed, tags);
+  scene_->furniture->add_nightstand(base_.offset);
+  scene_->human = std::make_unique<StaticBody>(world, rig.description, colliders.bullet, kHuman,
+                                               kGroupStatic, kGroupRobot);
+  scene_->human->set_link_poses(settled_.link_poses);
+
+  Eigen::VectorXd robot_q =
+      Eigen::VectorXd::Zero(static_cast<Eigen::Index>(robot_rig.body.joints.size()));
+  robot_rig.kinematics_to_robot(base_.q_start, robot_q);
+  for (int finger : robot_rig.finger_joints) robot_q[finger] = robot_rig.finger_opening;
+  RobotSpawnOptions spawn;
+  spawn.base = base_.base;
+  spawn.entity = kRobot;
+  spawn.tool_entity = kTool;
+  spawn.collision_group = kGroupRobot;
+  spawn.collision_mask = kMaskAll;
+  scene_->robot = spawn_robot(world, robot_rig, robot_shapes_, robot_q, spawn, c.gains);
+
+  tool_total_force_ = 0.0;
+  observe(observation);
+}
+
+double BedBathingTask::step(const Eigen::VectorXd& action, Eigen::VectorXd& observation,
+                            StepInfo& info) {
+  if (!scene_) throw std::logic_error("BedBathingTask: step() before reset()");
+  const BedBathingConfig& c = assets_->config;
+  World& world = scene_->world;
+  MultiBodyInstance& robot = *scene_->robot;
+  const RobotRig& rig = assets_->robot;
+  apply_arm_action(rig, robot, action, c.gains, arm_target_);
+  for (int s = 0; s < c.gains.frame_skip; ++s) world.step();
+
+  // Forces (bed_bathing.py): the wiper and the arm on the person; the wiper with anything.
+  BedBathingMeasures measures;
+  measures.tool_force = world.normal_force_between(kTool, kHuman);
+  measures.robot_force = world.normal_force_between(kRobot, kHuman);
+  tool_total_force_ = measures.tool_force + world.normal_force_between(kTool, kFurniture) +
+                      world.normal_force_between(kTool, kGround);
+
+  // The cloth's contacts with the person clean targets; the distance term is the whole wiper's.
+  const Eigen::Isometry3d tool = tool_pose();
+  const FclBody& human = human_colliders_[sex_]->fcl;
+  tool_poses_.assign(1, tool);
+  wiper_fcl_.set_link_poses(tool_poses_);
+  tool_poses_[0] = tool * props::wiper_cloth_frame();
+  cloth_fcl_.set_link_poses(tool_poses_);
+  body_contact_points(cloth_fcl_, human, c.cloth_contacts, contacts_);
+  measures.targets_cleaned = wipe(contacts_);
+  measures.tool_distance = signed_body_distance(wiper_fcl_, human);
+  measures.action_norm = action.norm();
+  measures.end_effector_speed = robot.link_linear_velocity(rig.end_effector_link).norm();
+
+  bed_bathing_reward_terms(c, measures, info.reward_terms);
+  double reward = 0.0;
+  for (const RewardTerm& t : info.reward_terms) reward += t.value;
+  info.food_in_mouth = 0;
+  info.food_spilled = 0;
+  info.force_on_human = measures.robot_force + measures.tool_force;
+  info.success = cleaned_count_ >= c.success_count(static_cast<int>(targets_.size()));
+  observe(observation);
+  return reward;
+}
+
+void BedBathingTask::observe(Eigen::VectorXd& observation) {
+  using O = BedBathingObservation;
+  observation.resize(O::kSize);
+  const Eigen::Isometry3d to_robot = base_.base.inverse();
+  MultiBodyInstance& robot = *scene_->robot;
+  write_pose(to_robot * cloth_pose(), observation, O::kClothPose);
+  for (int a = 0; a < 7; ++a) {
+    observation[O::kJoints + a] =
+        wrap_angle(robot.joint_position(assets_->robot.arm_joints[static_cast<std::size_t>(a)]));
+  }
+  using human_model::Landmark;
+  observation.segment<3>(O::kShoulder) = to_robot * landmark(Landmark::kRightShoulder);
+  observation.segment<3>(O::kElbow) = to_robot * landmark(Landmark::kRightElbow);
+  observation.segment<3>(O::kWrist) = to_robot * landmark(Landmark::kRightWrist);
+  observation[O::kToolForce] = tool_total_force_;
+}
+
+}  // namespace assistive_sim
