@@ -41,6 +41,7 @@ add_library(assistive_sim
   src/particle_set.cpp
   src/props.cpp
   src/robot_rig.cpp
+  src/scene_view.cpp
   src/scripted_feeding_controller.cpp
   src/static_body.cpp
   src/task_registry.cpp
@@ -95,6 +96,7 @@ if(BUILD_TESTING)
     test/test_env.cpp
     test/test_feeding_task.cpp
     test/test_multibody_instance.cpp
+    test/test_scene_view.cpp
     test/test_vector_env.cpp
   )
   target_link_libraries(test_assistive_sim PRIVATE assistive_sim GTest::gtest_main GTest::gmock)

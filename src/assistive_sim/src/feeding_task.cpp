@@ -96,6 +96,16 @@ const std::string& FeedingTask::name() const {
   return kName;
 }
 
+SceneView FeedingTask::scene_view() const {
+  SceneView view;
+  if (!scene_) return view;
+  view.world = &scene_->world;
+  // Entity order; the spoon proxy (a kinematic copy of the spoon) is not drawn.
+  view.entity_categories = {"robot", "tool", "human", "furniture", "bowl", "food", "ground", ""};
+  view.markers.push_back({"mouth", mouth_, 0.01});
+  return view;
+}
+
 MultiBodyInstance& FeedingTask::robot() {
   if (!scene_) throw std::logic_error("FeedingTask: reset() first");
   return *scene_->robot;

@@ -39,6 +39,7 @@ class World {
   World& operator=(const World&) = delete;
 
   btMultiBodyDynamicsWorld& dynamics() { return *dynamics_; }
+  const btMultiBodyDynamicsWorld& dynamics() const { return *dynamics_; }
   const WorldConfig& config() const { return config_; }
 
   /// Registers a multibody to receive m * g on every link and base before each step.

@@ -40,6 +40,8 @@ class Env {
   Bounds action_bounds() const;       // (-1, 1); larger actions are clipped
   const EnvConfig& config() const { return config_; }
   int elapsed_steps() const { return steps_; }
+  /// The task, read-only (its scene_view() for rendering and recording).
+  const Task& task() const { return *task_; }
 
   Eigen::VectorXd reset(std::uint64_t seed);
   void reset(std::uint64_t seed, Eigen::VectorXd& observation);

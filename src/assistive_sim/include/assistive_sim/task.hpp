@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "assistive_sim/scene_view.hpp"
+
 namespace assistive_sim {
 
 /// One weighted reward term; the terms of a step sum to its reward.
@@ -38,6 +40,10 @@ class Task {
   /// observation and info, returns the reward.
   virtual double step(const Eigen::VectorXd& action, Eigen::VectorXd& observation,
                       StepInfo& info) = 0;
+  /// The scene for rendering and episode recording (valid after reset() until the next reset):
+  /// the world, the category of each collider entity and the task's markers. The default (no
+  /// world) means the task does not render; README "Rendering a task" shows an override.
+  virtual SceneView scene_view() const { return {}; }
 };
 
 }  // namespace assistive_sim
