@@ -36,6 +36,7 @@ add_library(nn_core
   src/module.cpp
   src/multihead_attention.cpp
   src/optimizer.cpp
+  src/panel_gemm.cpp
   src/reduction.cpp
   src/safetensors.cpp
   src/sequential.cpp

@@ -4,6 +4,7 @@
 
 #include "gemm_config.hpp"
 #include "op_support.hpp"
+#include "panel_gemm.hpp"
 #include "parallel.hpp"
 #include "small_gemv.hpp"
 
@@ -49,6 +50,11 @@ MatmulPlan plan_matmul(const Tensor& a, const Tensor& b) {
   const int64_t m = sa[sa.rank() - 2];
   return {sa.numel() / (m * k), m, k, n, Shape(out)};
 }
+
+/// Linear layers with at least this many input rows (a training batch of tokens) run on
+/// panel_gemm; fewer rows (inference) keep Eigen, for which the weight transpose the forward
+/// product needs would cost as much as the product.
+constexpr int64_t kPanelGemmMinRows = 64;
 
 }  // namespace
 
@@ -104,8 +110,23 @@ Tensor linear(const Tensor& x, const Tensor& weight, const Tensor& bias) {
   Tensor out = detail::empty_like_shape(x.shape().with(-1, out_features));
   const float* bias_data = bias.defined() ? bias.data() : nullptr;
   const int64_t macs = rows * in * out_features;
-  if (!detail::small_linear(x.data(), weight.data(), bias_data, out.data(), rows, out_features,
-                            in)) {
+  const bool panel = rows >= kPanelGemmMinRows && detail::panel_gemm_available();
+  if (panel) {
+    // y = bias + x W^T, with W^T (in, out) packed once so panel_gemm reads rows of it.
+    FloatBuffer weight_t(static_cast<size_t>(in * out_features));
+    matrix(weight_t.data(), in, out_features) = matrix(weight.data(), out_features, in).transpose();
+    detail::parallel_rows(rows, macs, [&](int64_t r0, int64_t r1) {
+      auto y = matrix(out.data() + r0 * out_features, r1 - r0, out_features);
+      if (bias_data != nullptr) {
+        y.rowwise() = detail::row_vector(bias_data, out_features);
+      } else {
+        y.setZero();
+      }
+      detail::panel_gemm(r1 - r0, out_features, in, x.data() + r0 * in, in, 1, weight_t.data(),
+                         out_features, y.data(), out_features);
+    });
+  } else if (!detail::small_linear(x.data(), weight.data(), bias_data, out.data(), rows,
+                                   out_features, in)) {
     const auto w = matrix(weight.data(), out_features, in);
     detail::parallel_rows(rows, macs, [&](int64_t r0, int64_t r1) {
       auto y = matrix(out.data() + r0 * out_features, r1 - r0, out_features);
@@ -118,21 +139,32 @@ Tensor linear(const Tensor& x, const Tensor& weight, const Tensor& bias) {
       }
     });
   }
-  auto backward = [rows, in, out_features, macs](TensorImpl& output, const auto& inputs) {
+  auto backward = [rows, in, out_features, macs, panel](TensorImpl& output, const auto& inputs) {
     const float* g = output.grad.data();
     const float* xd = inputs[0]->data.data();
     const float* wd = inputs[1]->data.data();
     if (float* gx = detail::grad_target(*inputs[0])) {
+      // gx += g W: A = g (rows, out), B = W (out, in).
       detail::parallel_rows(rows, macs, [&](int64_t r0, int64_t r1) {
-        matrix(gx + r0 * in, r1 - r0, in).noalias() +=
-            matrix(g + r0 * out_features, r1 - r0, out_features) * matrix(wd, out_features, in);
+        if (panel) {
+          detail::panel_gemm(r1 - r0, in, out_features, g + r0 * out_features, out_features, 1, wd,
+                             in, gx + r0 * in, in);
+        } else {
+          matrix(gx + r0 * in, r1 - r0, in).noalias() +=
+              matrix(g + r0 * out_features, r1 - r0, out_features) * matrix(wd, out_features, in);
+        }
       });
     }
     if (float* gw = detail::grad_target(*inputs[1])) {
+      // gw += g^T x: A = g^T read through strides (A(o, r) = g[r * out + o]), B = x (rows, in).
       const auto g_all = matrix(g, rows, out_features);
       detail::parallel_rows(out_features, macs, [&](int64_t o0, int64_t o1) {
-        matrix(gw + o0 * in, o1 - o0, in).noalias() +=
-            g_all.middleCols(o0, o1 - o0).transpose() * matrix(xd, rows, in);
+        if (panel) {
+          detail::panel_gemm(o1 - o0, in, rows, g + o0, 1, out_features, xd, in, gw + o0 * in, in);
+        } else {
+          matrix(gw + o0 * in, o1 - o0, in).noalias() +=
+              g_all.middleCols(o0, o1 - o0).transpose() * matrix(xd, rows, in);
+        }
       });
     }
     if (inputs.size() > 2) {

@@ -1,6 +1,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+
 #include "gradcheck.hpp"
 #include "nn_core/nn_core.hpp"
 
@@ -89,5 +93,51 @@ TEST(Linear, FewRowKernelAgreesWithTheBatchedProduct) {
   for (int64_t rows : {1, 3, 4}) {
     const Tensor few = nn_core::linear(nn_core::slice(batch, 0, 0, rows), w, b);
     for (int64_t i = 0; i < few.numel(); ++i) EXPECT_NEAR(few.data()[i], all.data()[i], 1e-4);
+  }
+}
+
+TEST(Linear, TrainingBatchKernelMatchesDoublePrecisionProductsAndGradients) {
+  // Enough rows for the panel kernel (>= 64), with row and column counts that leave partial
+  // register blocks (rows % 8, columns % 32) and a depth over one pass (> 256).
+  for (const auto& [rows, in, out] : {std::tuple<int64_t, int64_t, int64_t>{70, 37, 45},
+                                      std::tuple<int64_t, int64_t, int64_t>{129, 300, 7}}) {
+    Generator g(static_cast<uint64_t>(rows));
+    Tensor x = Tensor::randn(Shape{rows, in}, g).set_requires_grad();
+    Tensor w = Tensor::randn(Shape{out, in}, g).set_requires_grad();
+    Tensor b = Tensor::randn(Shape{out}, g).set_requires_grad();
+    const Tensor r = Tensor::randn(Shape{rows, out}, g);
+    const Tensor y = nn_core::linear(x, w, b);
+    nn_core::sum(y * r).backward();
+    const float* xd = x.data();
+    const float* wd = w.data();
+    const float* rd = r.data();
+    double worst_y = 0, worst_gx = 0, worst_gw = 0, worst_gb = 0;
+    for (int64_t i = 0; i < rows; ++i) {
+      for (int64_t o = 0; o < out; ++o) {
+        double expected = b.data()[o];
+        for (int64_t k = 0; k < in; ++k) expected += double(xd[i * in + k]) * wd[o * in + k];
+        worst_y = std::max(worst_y, std::abs(expected - y.data()[i * out + o]));
+      }
+      for (int64_t k = 0; k < in; ++k) {
+        double expected = 0;  // gx = r W
+        for (int64_t o = 0; o < out; ++o) expected += double(rd[i * out + o]) * wd[o * in + k];
+        worst_gx = std::max(worst_gx, std::abs(expected - x.grad_data()[i * in + k]));
+      }
+    }
+    for (int64_t o = 0; o < out; ++o) {
+      double bias_grad = 0;
+      for (int64_t i = 0; i < rows; ++i) bias_grad += rd[i * out + o];
+      worst_gb = std::max(worst_gb, std::abs(bias_grad - b.grad_data()[o]));
+      for (int64_t k = 0; k < in; ++k) {
+        double expected = 0;  // gw = r^T x
+        for (int64_t i = 0; i < rows; ++i) expected += double(rd[i * out + o]) * xd[i * in + k];
+        worst_gw = std::max(worst_gw, std::abs(expected - w.grad_data()[o * in + k]));
+      }
+    }
+    const double tolerance = 2e-6 * static_cast<double>(std::max({rows, in, out}));
+    EXPECT_LT(worst_y, tolerance) << rows << "x" << in << "x" << out;
+    EXPECT_LT(worst_gx, tolerance);
+    EXPECT_LT(worst_gw, tolerance);
+    EXPECT_LT(worst_gb, tolerance);
   }
 }
