@@ -1,19 +1,47 @@
 // assistive_sim_bench: env steps per second with random actions (with and without resets) and
-// reset time (median, p95), one JSON object per line.
+// reset time (median, p95), one JSON object per line. Each figure is given in wall-clock time and
+// in the thread's CPU time ("cpu_" keys): on a machine shared with other jobs the CPU-time figures
+// are what one uncontended core would give, the wall-clock ones include waiting for a core.
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "assistive_sim/env.hpp"
 
 namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+/// Wall-clock and thread CPU time, s.
+struct Clock {
+  double wall = 0.0, cpu = 0.0;
+  static Clock now() {
+    timespec cpu_time{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu_time);
+    return Clock{
+        std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(),
+        static_cast<double>(cpu_time.tv_sec) + 1e-9 * cpu_time.tv_nsec};
+  }
+  Clock operator-(const Clock& start) const { return Clock{wall - start.wall, cpu - start.cpu}; }
+  Clock& operator+=(const Clock& other) {
+    wall += other.wall;
+    cpu += other.cpu;
+    return *this;
+  }
+};
+
+/// Median and p95 of `samples` (sorted in place).
+std::pair<double, double> median_p95(std::vector<double>& samples) {
+  std::sort(samples.begin(), samples.end());
+  const double median = samples[samples.size() / 2];
+  const double p95 =
+      samples[std::min(samples.size() - 1, static_cast<std::size_t>(0.95 * samples.size()))];
+  return {median, p95};
 }
 
 }  // namespace
@@ -44,34 +72,36 @@ int main(int argc, char** argv) {
     std::uniform_real_distribution<double> uniform(-1.0, 1.0);
     Eigen::VectorXd action(env.action_size());
     StepResult result;
-    std::vector<double> reset_seconds;
-    double step_seconds = 0.0;
+    std::vector<double> reset_wall, reset_cpu;
+    Clock stepping;
     long steps = 0;
-    const auto total_start = std::chrono::steady_clock::now();
+    const Clock total_start = Clock::now();
     for (int e = 0; e < episodes; ++e) {
-      const auto reset_start = std::chrono::steady_clock::now();
+      const Clock reset_start = Clock::now();
       env.reset(1001 + static_cast<std::uint64_t>(e));
-      reset_seconds.push_back(seconds_since(reset_start));
-      const auto step_start = std::chrono::steady_clock::now();
+      const Clock reset_time = Clock::now() - reset_start;
+      reset_wall.push_back(reset_time.wall);
+      reset_cpu.push_back(reset_time.cpu);
+      const Clock step_start = Clock::now();
       do {
         for (Eigen::Index i = 0; i < action.size(); ++i) action[i] = uniform(rng);
         env.step(action, result);
         ++steps;
       } while (!result.truncated && !result.terminated);
-      step_seconds += seconds_since(step_start);
+      stepping += Clock::now() - step_start;
     }
-    const double total_seconds = seconds_since(total_start);
-    std::sort(reset_seconds.begin(), reset_seconds.end());
-    const double median = reset_seconds[reset_seconds.size() / 2];
-    const double p95 = reset_seconds[std::min(
-        reset_seconds.size() - 1, static_cast<std::size_t>(0.95 * reset_seconds.size()))];
+    const Clock total = Clock::now() - total_start;
+    const auto [median, p95] = median_p95(reset_wall);
+    const auto [cpu_median, cpu_p95] = median_p95(reset_cpu);
     std::printf(
         "{\"bench\": \"assistive_sim_env\", \"task\": \"%s\", \"policy\": \"random\", "
         "\"threads\": 1, \"episodes\": %d, \"steps\": %ld, \"obs_size\": %d, \"action_size\": %d, "
         "\"steps_per_s\": %.1f, \"steps_per_s_with_resets\": %.1f, \"reset_ms_median\": %.3f, "
-        "\"reset_ms_p95\": %.3f}\n",
+        "\"reset_ms_p95\": %.3f, \"cpu_steps_per_s\": %.1f, \"cpu_steps_per_s_with_resets\": %.1f, "
+        "\"cpu_reset_ms_median\": %.3f, \"cpu_reset_ms_p95\": %.3f}\n",
         task.c_str(), episodes, steps, env.observation_size(), env.action_size(),
-        steps / step_seconds, steps / total_seconds, 1e3 * median, 1e3 * p95);
+        steps / stepping.wall, steps / total.wall, 1e3 * median, 1e3 * p95, steps / stepping.cpu,
+        steps / total.cpu, 1e3 * cpu_median, 1e3 * cpu_p95);
   } catch (const std::exception& error) {
     std::fprintf(stderr, "error: %s\n", error.what());
     return 2;

@@ -20,8 +20,10 @@ class PaddedSphereShape final : public btSphereShape {
   btScalar padding_;
 };
 
-std::unique_ptr<btCollisionShape> make_primitive(const Shape& shape, btScalar margin,
-                                                 btScalar sphere_padding) {
+/// `hull_frame` places a convex hull's vertices (identity: in the shape frame).
+std::unique_ptr<btCollisionShape> make_primitive(
+    const Shape& shape, btScalar margin, btScalar sphere_padding,
+    const Eigen::Isometry3d& hull_frame = Eigen::Isometry3d::Identity()) {
   std::unique_ptr<btCollisionShape> out;
   switch (shape.type) {
     case ShapeType::kSphere:
@@ -45,7 +47,7 @@ std::unique_ptr<btCollisionShape> make_primitive(const Shape& shape, btScalar ma
       break;
     case ShapeType::kConvexHull: {
       auto hull = std::make_unique<btConvexHullShape>();
-      for (const auto& v : shape.hull->vertices) hull->addPoint(to_bullet(v), false);
+      for (const auto& v : shape.hull->vertices) hull->addPoint(to_bullet(hull_frame * v), false);
       hull->recalcLocalAabb();
       out = std::move(hull);
       break;
@@ -76,6 +78,13 @@ BulletShapes::BulletShapes(const BodyDescription& body, bool in_com_frame, doubl
       // A lone centred shape is used directly: convex bodies then get Bullet's specialised
       // algorithms and continuous collision, which a compound disables.
       owned_.push_back(make_primitive(link.collision.front(), bt_margin, padding));
+      link_shapes_.push_back(owned_.back().get());
+      continue;
+    }
+    if (link.collision.size() == 1 && link.collision.front().type == ShapeType::kConvexHull) {
+      // A lone hull off the frame is the same hull with its vertices moved: cheaper to collide
+      // than a compound of one child (compound-compound pairs were a tenth of a step).
+      owned_.push_back(make_primitive(link.collision.front(), bt_margin, padding, first));
       link_shapes_.push_back(owned_.back().get());
       continue;
     }

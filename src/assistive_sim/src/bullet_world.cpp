@@ -1,6 +1,19 @@
 #include "assistive_sim/bullet_world.hpp"
 
 namespace assistive_sim {
+namespace {
+
+btDefaultCollisionConstructionInfo collision_construction_info() {
+  btDefaultCollisionConstructionInfo info;
+  // Pools sized for one env (tens of colliders, at most a few hundred manifolds) instead of
+  // Bullet's 4096 entries each; a full pool falls back to the heap. Allocating and touching the
+  // default pools (about 4 MB) took a large part of a reset.
+  info.m_defaultMaxPersistentManifoldPoolSize = 256;
+  info.m_defaultMaxCollisionAlgorithmPoolSize = 256;
+  return info;
+}
+
+}  // namespace
 
 btTransform to_bullet(const Eigen::Isometry3d& pose) {
   const Eigen::Quaterniond q(pose.linear());
@@ -18,7 +31,8 @@ Eigen::Isometry3d from_bullet(const btTransform& pose) {
 
 World::World(const WorldConfig& config)
     : config_(config),
-      collision_config_(std::make_unique<btDefaultCollisionConfiguration>()),
+      collision_config_(
+          std::make_unique<btDefaultCollisionConfiguration>(collision_construction_info())),
       dispatcher_(std::make_unique<btCollisionDispatcher>(collision_config_.get())),
       // Not btDbvtBroadphase: its incremental tree optimisation orders nodes by their addresses,
       // so the order of pairs, manifolds and solver rows (and the bits of the result) depended
@@ -42,6 +56,10 @@ World::World(const WorldConfig& config)
   info.m_linearSlop = static_cast<btScalar>(config.linear_slop);
   info.m_warmstartingFactor = static_cast<btScalar>(config.warm_start);
   info.m_leastSquaresResidualThreshold = static_cast<btScalar>(config.residual_threshold);
+  // PyBullet solves each simulation island on its own (batch size 0), so an island whose
+  // residual has converged (the robot, a resting bowl) stops iterating while the food goes on.
+  // Bullet's default (128) would merge all islands into one batch of 50 iterations.
+  info.m_minimumSolverBatchSize = 0;
   // Determinism across runs and thread counts: no randomised constraint order.
   info.m_solverMode &= ~SOLVER_RANDMIZE_ORDER;
 }

@@ -64,6 +64,9 @@ MultiBodyInstance::MultiBodyInstance(World& world, const BodyDescription& body,
   multibody_->setLinearDamping(static_cast<btScalar>(options.linear_damping));
   multibody_->setAngularDamping(static_cast<btScalar>(options.angular_damping));
   multibody_->setHasSelfCollision(false);
+  // PyBullet bodies never sleep unless loaded with URDF_ENABLE_SLEEPING; a sleeping robot would
+  // ignore new motor targets.
+  multibody_->setCanSleep(false);
   world.dynamics().addMultiBody(multibody_.get());
 
   colliders_.resize(body.links.size());

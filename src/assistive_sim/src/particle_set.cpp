@@ -30,6 +30,11 @@ ParticleSet::ParticleSet(World& world, const std::vector<Eigen::Vector3d>& centr
   if (!options.particle || !options.shape) {
     throw std::invalid_argument("ParticleSet: options.particle and options.shape must be set");
   }
+  const std::vector<Shape>& collision = options.particle->collision;
+  if (collision.size() != 1 || collision.front().type != ShapeType::kSphere) {
+    throw std::invalid_argument("ParticleSet: options.particle must collide as one sphere");
+  }
+  const double radius = collision.front().radius;
   for (const Eigen::Vector3d& centre : centres) {
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.translation() = centre;
@@ -39,6 +44,11 @@ ParticleSet::ParticleSet(World& world, const std::vector<Eigen::Vector3d>& centr
     btRigidBody& body = bodies_.back()->body();
     body.setRollingFriction(static_cast<btScalar>(options.rolling_friction));
     body.setSpinningFriction(static_cast<btScalar>(options.rolling_friction));
+    // Contact points farther than one particle radius stay out of the solver: such a speculative
+    // row acts only on a particle closing the gap within the step (0.25 m/s for 5 mm). Food
+    // against the spoon's panels had about 60 points per step, 40 of them farther than 2 mm and
+    // none of those with an impulse in random-action Feeding episodes, all solved 50 times.
+    body.setContactProcessingThreshold(static_cast<btScalar>(radius));
   }
   in_world_.assign(centres.size(), true);
   tracked_.assign(centres.size(), true);

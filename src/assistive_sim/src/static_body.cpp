@@ -14,6 +14,10 @@ StaticBody::StaticBody(World& world, const BodyDescription& body, const BulletSh
     auto object = std::make_unique<btCollisionObject>();
     object->setCollisionShape(shape);
     object->setCollisionFlags(object->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+    // Inactive, as Bullet makes every static rigid body it adds: the dispatcher then skips pairs
+    // of two static colliders (human links, wheelchair, ground), which overlap but can never
+    // exchange impulses, instead of running their narrowphase every step.
+    object->setActivationState(ISLAND_SLEEPING);
     World::tag(*object, ColliderTag{entity, static_cast<int>(l)});
     world.dynamics().addCollisionObject(object.get(), collision_group, collision_mask);
     colliders_[l] = std::move(object);
