@@ -164,6 +164,21 @@ const std::string& BedBathingTask::name() const {
   return kName;
 }
 
+SceneView BedBathingTask::scene_view() const {
+  SceneView view;
+  if (!scene_) return view;
+  view.world = &scene_->world;
+  view.entity_categories = {"robot", "tool", "human", "furniture", "ground"};  // Entity order
+  for (std::size_t t = 0; t < targets_.size(); ++t) {
+    view.markers.push_back({cleaned_[t] ? "cleaned" : "target", targets_[t], 0.01});
+  }
+  // Fixed, from the robot's side past the nightstand, above: robot, the arm and its targets.
+  view.camera.set = true;
+  view.camera.eye = Eigen::Vector3d(-1.4, -1.6, 1.9);
+  view.camera.target = Eigen::Vector3d(-0.35, 0.1, 0.75);
+  return view;
+}
+
 MultiBodyInstance& BedBathingTask::robot() {
   if (!scene_) throw std::logic_error("BedBathingTask: reset() first");
   return *scene_->robot;

@@ -103,6 +103,10 @@ SceneView FeedingTask::scene_view() const {
   // Entity order; the spoon proxy (a kinematic copy of the spoon) is not drawn.
   view.entity_categories = {"robot", "tool", "human", "furniture", "bowl", "food", "ground", ""};
   view.markers.push_back({"mouth", mouth_, 0.01});
+  // Fixed, from the person's front-left above the table: the robot, spoon, bowl and face.
+  view.camera.set = true;
+  view.camera.eye = Eigen::Vector3d(1.6, -1.7, 1.5);
+  view.camera.target = Eigen::Vector3d(-0.1, -0.35, 0.9);
   return view;
 }
 

@@ -107,6 +107,9 @@ class BedBathingTask final : public Task {
   int action_size() const override { return 7; }
   void reset(std::uint64_t seed, Eigen::VectorXd& observation) override;
   double step(const Eigen::VectorXd& action, Eigen::VectorXd& observation, StepInfo& info) override;
+  /// The world with its entities named, the bathing targets as markers "target" and "cleaned"
+  /// (valid after reset()).
+  SceneView scene_view() const override;
 
   /// Cleans the episode's uncleaned targets within config.wipe_radius of `contacts` (world) and
   /// returns how many; step() calls it with the cloth's contacts with the person. Tests construct
