@@ -11,6 +11,9 @@
 
   <depend>assistive_sim</depend>
   <build_depend>nlohmann-json3-dev</build_depend>
+  <build_depend>libcli11-dev</build_depend>
+  <depend>libosmesa6-dev</depend>
+  <depend>libpng-dev</depend>
 
   <test_depend>gtest</test_depend>
 

@@ -6,7 +6,7 @@
 namespace eval {
 
 EpisodeMetrics run_episode(Environment& environment, Policy& policy, std::uint64_t seed,
-                           const EpisodeRequest& request) {
+                           const EpisodeRequest& request, const StepObserver& observer) {
   if (request.max_steps < 1) {
     throw std::invalid_argument("run_episode: max_steps must be >= 1 (got " +
                                 std::to_string(request.max_steps) + ")");
@@ -15,6 +15,7 @@ EpisodeMetrics run_episode(Environment& environment, Policy& policy, std::uint64
   metrics.seed = seed;
   Eigen::VectorXd observation = environment.reset(seed);
   policy.reset(seed);
+  if (observer) observer(0);
   double force_sum = 0.0;
   for (int step = 1; step <= request.max_steps; ++step) {
     StepOutcome outcome = environment.step(policy.act(observation));
@@ -28,6 +29,7 @@ EpisodeMetrics run_episode(Environment& environment, Policy& policy, std::uint64
       metrics.steps_to_success = step;
     }
     metrics.task_counters = std::move(outcome.task_counters);
+    if (observer) observer(step);
     if (outcome.terminated || outcome.truncated) break;
     observation = std::move(outcome.observation);
   }

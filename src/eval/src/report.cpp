@@ -107,6 +107,12 @@ std::string report_markdown(const Report& report) {
     md << "\n\n";
   }
   for (const std::string& note : report.notes) md << "- " << note << '\n';
+  if (!report.figures.empty()) {
+    md << "\n## Episodes\n";
+    for (const ReportFigure& figure : report.figures) {
+      md << "\n" << figure.caption << "\n\n![" << figure.caption << "](" << figure.path << ")\n";
+    }
+  }
   return md.str();
 }
 
@@ -151,8 +157,13 @@ std::string report_json(const Report& report) {
                      {"comparisons", comparisons},
                      {"reference", task.reference}});
   }
-  return nlohmann::json{{"title", report.title}, {"tasks", tasks}, {"notes", report.notes}}.dump(
-             2) +
+  nlohmann::json figures = nlohmann::json::array();
+  for (const ReportFigure& figure : report.figures) {
+    figures.push_back({{"caption", figure.caption}, {"path", figure.path}});
+  }
+  return nlohmann::json{
+             {"title", report.title}, {"tasks", tasks}, {"notes", report.notes}, {"figures", figures}}
+             .dump(2) +
          "\n";
 }
 

@@ -71,3 +71,15 @@ TEST(Report, SummaryAggregatesMatchTheEpisodes) {
 }
 
 }  // namespace
+
+TEST(Report, FiguresBecomeAnEpisodesSectionAndJsonEntries) {
+  eval::Report report = toy_report();
+  EXPECT_THAT(eval::report_markdown(report), testing::Not(testing::HasSubstr("## Episodes")));
+  report.figures.push_back({"Diffusion, episode 3: success", "sheets/diffusion_episode_3.png"});
+  const std::string md = eval::report_markdown(report);
+  EXPECT_THAT(md, testing::HasSubstr("## Episodes"));
+  EXPECT_THAT(md, testing::HasSubstr(
+                      "![Diffusion, episode 3: success](sheets/diffusion_episode_3.png)"));
+  const nlohmann::json json = nlohmann::json::parse(eval::report_json(report));
+  EXPECT_EQ(json.at("figures").at(0).at("path"), "sheets/diffusion_episode_3.png");
+}

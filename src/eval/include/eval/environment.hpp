@@ -5,6 +5,8 @@
 #include <map>
 #include <string>
 
+#include "assistive_sim/scene_view.hpp"
+
 namespace eval {
 
 /// What one environment step reports.
@@ -26,6 +28,8 @@ class Environment {
   virtual Eigen::VectorXd reset(std::uint64_t seed) = 0;
   /// Applies `action` for one control step.
   virtual StepOutcome step(const Eigen::VectorXd& action) = 0;
+  /// The current scene for rendering and recording; the default (no world) does not render.
+  virtual assistive_sim::SceneView scene_view() const { return {}; }
 };
 
 }  // namespace eval

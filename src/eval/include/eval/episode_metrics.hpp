@@ -1,6 +1,7 @@
 #pragma once
 // Per-episode metrics: success, return, length and risk measures, and their CSV form.
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -29,8 +30,12 @@ struct EpisodeRequest {
   double force_limit = 10.0;  // N; Assistive Gym's high-force threshold (r_high_target_force)
 };
 
-/// Rolls `policy` out in `environment` for one episode from `seed` and records its metrics.
+/// Called after reset (step 0) and after every step (1, 2, ...) of an episode.
+using StepObserver = std::function<void(int step)>;
+
+/// Rolls `policy` out in `environment` for one episode from `seed` and records its metrics;
+/// `observer`, if set, sees the environment after reset and after every step.
 EpisodeMetrics run_episode(Environment& environment, Policy& policy, std::uint64_t seed,
-                           const EpisodeRequest& request);
+                           const EpisodeRequest& request, const StepObserver& observer = {});
 
 }  // namespace eval

@@ -26,10 +26,17 @@ struct TaskResult {
   std::string reference;                      // the published figures for this task, if any
 };
 
+/// An image shown under the notes (a contact sheet of an episode), path relative to report.md.
+struct ReportFigure {
+  std::string caption;
+  std::string path;
+};
+
 struct Report {
   std::string title;
   std::vector<TaskResult> tasks;
-  std::vector<std::string> notes;  // lines under the tables: budgets, seeds, machine
+  std::vector<std::string> notes;      // lines under the tables: budgets, seeds, machine
+  std::vector<ReportFigure> figures;   // "Episodes" section, in this order
 };
 
 /// Summarises every policy of `evaluation` and tests each (baseline, candidate) pair.

@@ -13,6 +13,9 @@ class SimEnvironment : public Environment {
   Eigen::VectorXd reset(std::uint64_t seed) override;
   /// Reports task_counters food_in_mouth and food_spilled.
   StepOutcome step(const Eigen::VectorXd& action) override;
+  /// The task's scene (assistive_sim::Task::scene_view).
+  assistive_sim::SceneView scene_view() const override { return env_.task().scene_view(); }
+  const assistive_sim::Env& env() const { return env_; }
 
  private:
   assistive_sim::Env env_;
