@@ -32,6 +32,8 @@ add_library(assistive_sim
   src/bullet_shapes.cpp
   src/bullet_world.cpp
   src/collision_queries.cpp
+  src/cup.cpp
+  src/drinking_task.cpp
   src/env.cpp
   src/fcl_body.cpp
   src/feeding_task.cpp
@@ -45,6 +47,7 @@ add_library(assistive_sim
   src/scripted_feeding_controller.cpp
   src/static_body.cpp
   src/task_registry.cpp
+  src/tool_ik_step.cpp
   src/vector_env.cpp
 )
 add_library(assistive_sim::assistive_sim ALIAS assistive_sim)
@@ -93,6 +96,7 @@ if(BUILD_TESTING)
     test/test_bed_scene.cpp
     test/test_body_description.cpp
     test/test_collision_queries.cpp
+    test/test_drinking_task.cpp
     test/test_env.cpp
     test/test_feeding_task.cpp
     test/test_multibody_instance.cpp

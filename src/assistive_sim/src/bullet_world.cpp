@@ -1,5 +1,8 @@
 #include "assistive_sim/bullet_world.hpp"
 
+#include <stdexcept>
+#include <string>
+
 namespace assistive_sim {
 namespace {
 
@@ -42,6 +45,10 @@ World::World(const WorldConfig& config)
       solver_(std::make_unique<btMultiBodyConstraintSolver>()),
       dynamics_(std::make_unique<btMultiBodyDynamicsWorld>(
           dispatcher_.get(), broadphase_.get(), solver_.get(), collision_config_.get())) {
+  if (config.sub_steps < 1) {
+    throw std::invalid_argument("WorldConfig.sub_steps: expected >= 1, got " +
+                                std::to_string(config.sub_steps));
+  }
   dynamics_->setGravity(btVector3(0, 0, 0));
   // One absolute contact threshold (Bullet's gContactBreakingThreshold, 0.02 m) instead of one
   // relative to each shape's size: contacts then start before a 5 mm particle, which falls up to
@@ -98,7 +105,12 @@ void World::step() {
     }
   }
   const btScalar dt = static_cast<btScalar>(config_.time_step);
-  dynamics_->stepSimulation(dt, 0, dt);
+  if (config_.sub_steps == 1) {
+    dynamics_->stepSimulation(dt, 0, dt);
+  } else {
+    // PyBullet's numSubSteps: Bullet's fixed internal step dt / sub_steps, sub_steps of them.
+    dynamics_->stepSimulation(dt, config_.sub_steps, dt / config_.sub_steps);
+  }
 }
 
 double World::normal_force_between(int entity_a, int entity_b) const {

@@ -74,6 +74,11 @@ void query_particles(const ParticleRequest& request, ParticleResult& result) {
                                 std::to_string(n) + ", got " +
                                 std::to_string(request.tracked->size()));
   }
+  if (request.held && request.held->size() != n) {
+    throw std::invalid_argument("query_particles: held: wrong size: expected " +
+                                std::to_string(n) + ", got " +
+                                std::to_string(request.held->size()));
+  }
   result.at_target.assign(n, false);
   result.spilled.assign(n, false);
   result.touching_human.assign(n, false);
@@ -84,7 +89,10 @@ void query_particles(const ParticleRequest& request, ParticleResult& result) {
     const Eigen::Vector3d& c = (*request.centres)[i];
     sphere.setTranslation(c);
     sphere.computeAABB();
-    if ((c - request.target).norm() < request.target_radius) {
+    const bool in_container = request.held && (*request.held)[i];
+    if (in_container) {
+      // neither delivered nor spilled
+    } else if ((c - request.target).norm() < request.target_radius) {
       result.at_target[i] = true;
     } else {
       result.spilled[i] = distance_to_body(sphere, *request.container, request.spill_distance) >

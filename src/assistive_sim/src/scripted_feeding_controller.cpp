@@ -4,15 +4,13 @@
 #include <stdexcept>
 
 #include "assistive_sim/props.hpp"
+#include "assistive_sim/tool_ik_step.hpp"
 
 namespace assistive_sim {
 
 ScriptedFeedingController::ScriptedFeedingController(std::shared_ptr<const FeedingAssets> assets,
                                                      const ScriptedFeedingConfig& config)
-    : assets_(std::move(assets)),
-      config_(config),
-      data_(assets_->robot.kinematics),
-      arm_q_index_(assets_->robot.arm_kinematics_index) {
+    : assets_(std::move(assets)), config_(config), data_(assets_->robot.kinematics) {
   const RobotRig& rig = assets_->robot;
   q_ = Eigen::VectorXd::Zero(rig.kinematics.nq);
   for (int k = 0; k < rig.kinematics.nq; ++k) {
@@ -33,8 +31,8 @@ Eigen::VectorXd ScriptedFeedingController::act(const Eigen::VectorXd& observatio
         "ScriptedFeedingController: observation: wrong size: expected 25, got " +
         std::to_string(observation.size()));
   }
-  for (int a = 0; a < 7; ++a) q_[arm_q_index_[a]] = observation[10 + a];
   const RobotRig& rig = assets_->robot;
+  for (int a = 0; a < 7; ++a) q_[rig.arm_kinematics_index[a]] = observation[10 + a];
   const jaco_model::Matrix6Xd& jacobian =
       jaco_model::frame_jacobian(rig.kinematics, data_, q_, rig.tool_frame);
   const Eigen::Isometry3d& spoon = data_.frame_poses[rig.tool_frame];
@@ -53,28 +51,16 @@ Eigen::VectorXd ScriptedFeedingController::act(const Eigen::VectorXd& observatio
   if (!approached_ && (food - approach).norm() < config_.switch_distance) approached_ = true;
   const Eigen::Vector3d waypoint =
       approached_ ? Eigen::Vector3d(mouth - config_.insertion * face_normal) : approach;
-  Eigen::Vector3d position_error = waypoint - food;
-  if (position_error.norm() > config_.max_step) {
-    position_error *= config_.max_step / position_error.norm();
+  ToolIkStep step;
+  step.point_offset = food_offset;  // the food, not the spoon frame origin
+  step.position_error = waypoint - food;
+  if (step.position_error.norm() > config_.max_step) {
+    step.position_error *= config_.max_step / step.position_error.norm();
   }
   const Eigen::AngleAxisd rotation_error(reference_orientation_ * spoon.linear().transpose());
-  Eigen::Matrix<double, 6, 1> error;
-  error << position_error, rotation_error.angle() * rotation_error.axis();
-
-  // Jacobian of the food point (not the spoon frame origin), arm columns only.
-  Eigen::Matrix<double, 6, 7> j;
-  for (int a = 0; a < 7; ++a) {
-    const auto column = jacobian.col(arm_q_index_[a]);
-    j.block<3, 1>(0, a) = column.head<3>() + column.tail<3>().cross(food_offset);
-    j.block<3, 1>(3, a) = column.tail<3>();
-  }
-  const Eigen::Matrix<double, 6, 6> jjt =
-      j * j.transpose() +
-      config_.damping * config_.damping * Eigen::Matrix<double, 6, 6>::Identity();
-  const Eigen::Matrix<double, 7, 1> dq = j.transpose() * jjt.ldlt().solve(error);
-  const double per_step =
-      assets_->config.gains.action_multiplier * assets_->config.gains.frame_skip;
-  return (dq / per_step).cwiseMax(-1.0).cwiseMin(1.0);
+  step.rotation_error = rotation_error.angle() * rotation_error.axis();
+  step.damping = config_.damping;
+  return tool_ik_action(rig, jacobian, step, assets_->config.gains);
 }
 
 }  // namespace assistive_sim

@@ -3,18 +3,23 @@
 #include <stdexcept>
 
 #include "assistive_sim/bed_bathing_task.hpp"
+#include "assistive_sim/drinking_task.hpp"
 #include "assistive_sim/feeding_task.hpp"
 
 namespace assistive_sim {
 
 std::vector<std::string> registered_tasks() {
-  return {"feeding", "bed_bathing"};
+  return {"feeding", "drinking", "bed_bathing"};
 }
 
 TaskFactory task_factory(const std::string& name) {
   if (name == "feeding") {
     std::shared_ptr<const FeedingAssets> assets = FeedingAssets::load();
     return [assets] { return std::make_unique<FeedingTask>(assets); };
+  }
+  if (name == "drinking") {
+    std::shared_ptr<const DrinkingAssets> assets = DrinkingAssets::load();
+    return [assets] { return std::make_unique<DrinkingTask>(assets); };
   }
   if (name == "bed_bathing") {
     std::shared_ptr<const BedBathingAssets> assets = BedBathingAssets::load();

@@ -54,6 +54,31 @@ TEST(CollisionQueries, ParticlePredicatesFireExactlyAtTheirThresholds) {
   EXPECT_FALSE(result.touching_human[0]);
 }
 
+TEST(CollisionQueries, HeldParticlesAreNeitherAtTheTargetNorSpilledButCanTouchTheHuman) {
+  const FclBody container = posed(box_shapes(Eigen::Vector3d(0.02, 0.02, 0.02)), {0, 0, 0});
+  const FclBody human = posed(box_shapes(Eigen::Vector3d(0.2, 0.2, 0.2)), {1.0, 0, 0});
+  const Eigen::Vector3d mouth(0.5, 0.0, 0.0);
+  const std::vector<Eigen::Vector3d> centres = {mouth, {5, 0, 0}, {0.9, 0, 0}, mouth};
+  const std::vector<bool> held = {true, true, true, false};
+  ParticleRequest request;
+  request.centres = &centres;
+  request.target = mouth;
+  request.container = &container;
+  request.human = &human;
+  request.held = &held;
+  ParticleResult result;
+  query_particles(request, result);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_FALSE(result.at_target[i]) << i;
+    EXPECT_FALSE(result.spilled[i]) << i;
+  }
+  EXPECT_TRUE(result.touching_human[2]);
+  EXPECT_TRUE(result.at_target[3]);
+  const std::vector<bool> short_held = {true};
+  request.held = &short_held;
+  EXPECT_THROW(query_particles(request, result), std::invalid_argument);
+}
+
 TEST(CollisionQueries, UntrackedParticlesReadFalse) {
   const FclBody container = posed(box_shapes(Eigen::Vector3d(0.02, 0.02, 0.02)), {0, 0, 0});
   const std::vector<Eigen::Vector3d> centres = {{5, 0, 0}, {5, 0, 0}};

@@ -17,6 +17,8 @@ namespace assistive_sim {
 struct WorldConfig {
   double time_step = 0.02;           // s per physics step (Assistive Gym setTimeStep)
   int solver_iterations = 50;        // PyBullet default, kept by Feeding
+  int sub_steps = 1;                 // internal steps of time_step / sub_steps per step()
+                                     // (PyBullet numSubSteps; Drinking uses 4)
   double contact_erp = 0.08;         // PyBullet contact ERP2
   double friction_erp = 0.2;         // PyBullet friction ERP
   double linear_slop = 1e-5;         // PyBullet linearSlop
@@ -45,7 +47,8 @@ class World {
   /// Registers a multibody to receive m * g on every link and base before each step.
   void set_gravity(btMultiBody* body, const Eigen::Vector3d& gravity);
 
-  /// Advances one time step: per-body gravity, then Bullet's solver.
+  /// Advances one time step: per-body gravity, then Bullet's solver in config().sub_steps internal
+  /// steps. As in PyBullet, motor impulse bounds and reported contact forces use time_step.
   void step();
 
   /// Sum over contact points (after the last step) of the normal force, N, between colliders of

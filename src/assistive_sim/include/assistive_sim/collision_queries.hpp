@@ -33,11 +33,14 @@ struct ParticleRequest {
   const FclBody* container = nullptr;                     // the spoon or cup
   double spill_distance = 0.1;     // m, surface distance beyond which it spilled
   const FclBody* human = nullptr;  // touch test against it; null: skipped
+  /// (n) particles inside the container (drinking.py's cup cylinder): neither at the target nor
+  /// spilled this step; null: none.
+  const std::vector<bool>* held = nullptr;
 };
 
 struct ParticleResult {
-  std::vector<bool> at_target;       // (n) centre within target_radius of the target
-  std::vector<bool> spilled;         // (n) not at target and farther than spill_distance
+  std::vector<bool> at_target;       // (n) not held, centre within target_radius of the target
+  std::vector<bool> spilled;         // (n) not held, not at target, farther than spill_distance
   std::vector<bool> touching_human;  // (n) sphere touches the human
   void clear();
 };

@@ -1,7 +1,8 @@
 #pragma once
 // A scripted Feeding policy that proves the task is solvable: from the observation alone it
 // carries the spoon, kept at its start orientation (level), first to a point in front of the
-// face and then into the mouth, by damped least-squares IK steps on jaco_model's Jacobian.
+// face and then into the mouth, by damped least-squares IK steps on jaco_model's Jacobian
+// (tool_ik_step.hpp).
 #include <jaco_model/data.hpp>
 #include <memory>
 
@@ -31,8 +32,7 @@ class ScriptedFeedingController {
   std::shared_ptr<const FeedingAssets> assets_;
   ScriptedFeedingConfig config_;
   jaco_model::Data data_;
-  std::vector<int> arm_q_index_;  // (7) jaco q index of arm joint a
-  Eigen::VectorXd q_;             // (nq)
+  Eigen::VectorXd q_;  // (nq)
   bool approached_ = false;
   bool has_reference_ = false;
   Eigen::Matrix3d reference_orientation_ = Eigen::Matrix3d::Identity();

@@ -1,0 +1,88 @@
+#include "assistive_sim/cup.hpp"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace assistive_sim::cup {
+namespace {
+
+constexpr double kFloorThickness = 0.01;  // m: a falling 5 mm sphere must not tunnel
+constexpr double kWallThickness = 0.005;
+constexpr double kBottomRadius = 0.03;  // inner, at the floor
+constexpr double kTopRadius = 0.04;     // inner, at the rim
+constexpr int kSegments = 16;
+
+}  // namespace
+
+Eigen::Isometry3d frame_in_tool() {
+  Eigen::Isometry3d c = Eigen::Isometry3d::Identity();
+  c.translation() = Eigen::Vector3d(0, 0.06, 0);
+  c.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  return c;
+}
+
+Eigen::Vector3d top_centre_in_tool() {
+  return frame_in_tool() * Eigen::Vector3d(0, 0, -0.055);
+}
+
+Eigen::Vector3d bottom_centre_in_tool() {
+  return frame_in_tool() * Eigen::Vector3d(0, 0, 0.07);
+}
+
+LinkDescription link() {
+  LinkDescription cup;
+  cup.name = "cup";
+  cup.mass = 1.0;  // drinking.py tool mass
+  const Eigen::Vector3d bottom = bottom_centre_in_tool();
+  const Eigen::Vector3d axis = Eigen::Vector3d::UnitY();
+  const double height = (top_centre_in_tool() - bottom).norm();
+  // Cup-local frame K: origin at the bottom centre, z along the cup axis (tool +y).
+  Eigen::Isometry3d k = Eigen::Isometry3d::Identity();
+  k.translation() = bottom;
+  k.linear() = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  Eigen::Isometry3d floor = Eigen::Isometry3d::Identity();
+  floor.translation() = Eigen::Vector3d(0, 0, -0.5 * kFloorThickness);
+  cup.collision.push_back(
+      Shape::cylinder(kBottomRadius + kWallThickness, kFloorThickness, k * floor));
+  for (int s = 0; s < kSegments; ++s) {
+    std::vector<Eigen::Vector3d> points;
+    for (int edge = 0; edge < 2; ++edge) {
+      const double angle = 2 * M_PI * (s + edge) / kSegments;
+      const Eigen::Vector3d radial(std::cos(angle), std::sin(angle), 0);
+      for (double z : {-kFloorThickness, height}) {
+        const double inner =
+            kBottomRadius + (kTopRadius - kBottomRadius) * std::max(z, 0.0) / height;
+        for (double r : {inner, inner + kWallThickness}) {
+          points.push_back(r * radial + Eigen::Vector3d(0, 0, z));
+        }
+      }
+    }
+    cup.collision.push_back(
+        Shape::convex_hull(std::make_shared<const ConvexHull>(
+                               make_convex_hull(points, "cup wall segment " + std::to_string(s))),
+                           k));
+  }
+  // Centre of mass half way up the axis; inertia of a thin-walled cylinder of the mean radius.
+  cup.com_frame = Eigen::Isometry3d::Identity();
+  cup.com_frame.translation() = bottom + 0.5 * height * axis;
+  const double r = 0.5 * (kBottomRadius + kTopRadius) + 0.5 * kWallThickness;
+  const double about_axis = cup.mass * r * r;
+  const double across = cup.mass * (0.5 * r * r + height * height / 12.0);
+  cup.principal_inertia = Eigen::Vector3d(across, about_axis, across);  // tool x, y (axis), z
+  return cup;
+}
+
+bool in_cylinder(const Eigen::Vector3d& bottom, const Eigen::Vector3d& top, double radius,
+                 const Eigen::Vector3d& point) {
+  const Eigen::Vector3d axis = top - bottom;
+  const double along = (point - bottom).dot(axis);
+  if (along < 0 || along > axis.squaredNorm()) return false;
+  return (point - bottom).cross(axis).norm() <= radius * axis.norm();
+}
+
+double roll_of(const Eigen::Matrix3d& r) {
+  return std::atan2(r(2, 1), r(2, 2));
+}
+
+}  // namespace assistive_sim::cup

@@ -1,0 +1,216 @@
+#include <gtest/gtest.h>
+
+#include "assistive_sim/cup.hpp"
+#include "assistive_sim/drinking_task.hpp"
+#include "assistive_sim/env.hpp"
+
+namespace assistive_sim {
+namespace {
+
+class DrinkingTaskTest : public testing::Test {
+ protected:
+  static void SetUpTestSuite() { assets_ = DrinkingAssets::load(); }
+  static std::shared_ptr<const DrinkingAssets> assets_;
+};
+std::shared_ptr<const DrinkingAssets> DrinkingTaskTest::assets_;
+
+int count_in_cup(const DrinkingTask& task) {
+  int n = 0;
+  for (const Eigen::Vector3d& p : task.water_positions()) n += task.in_cup(p) ? 1 : 0;
+  return n;
+}
+
+TEST(CupTest, FrameAndCentresFollowDrinkingPy) {
+  EXPECT_TRUE(cup::top_centre_in_tool().isApprox(Eigen::Vector3d(0, 0.115, 0), 1e-12));
+  EXPECT_TRUE(cup::bottom_centre_in_tool().isApprox(Eigen::Vector3d(0, -0.01, 0), 1e-12));
+  EXPECT_NEAR(cup::roll_of(Eigen::Matrix3d::Identity()), 0.0, 1e-12);
+  const Eigen::Matrix3d r = (Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(-0.2, Eigen::Vector3d::UnitY()) *
+                             Eigen::AngleAxisd(1.1, Eigen::Vector3d::UnitX()))
+                                .toRotationMatrix();
+  EXPECT_NEAR(cup::roll_of(r), 1.1, 1e-12);
+}
+
+TEST(CupTest, InCylinderPredicateOnConstructedPoints) {
+  const Eigen::Vector3d bottom(0, 0, 0), top(0, 0, 0.125);
+  EXPECT_TRUE(cup::in_cylinder(bottom, top, 0.05, Eigen::Vector3d(0.01, 0.02, 0.05)));
+  EXPECT_TRUE(cup::in_cylinder(bottom, top, 0.05, Eigen::Vector3d(0.0499, 0, 0.1)));
+  EXPECT_FALSE(cup::in_cylinder(bottom, top, 0.05, Eigen::Vector3d(0.0501, 0, 0.1)));
+  EXPECT_FALSE(cup::in_cylinder(bottom, top, 0.05, Eigen::Vector3d(0, 0, 0.126)));
+  EXPECT_FALSE(cup::in_cylinder(bottom, top, 0.05, Eigen::Vector3d(0, 0, -0.001)));
+  // Tilted axis: the same point relative to the axis.
+  const Eigen::Vector3d tilted_top(0.125, 0, 0);
+  EXPECT_TRUE(cup::in_cylinder(bottom, tilted_top, 0.05, Eigen::Vector3d(0.1, 0.04, 0)));
+  EXPECT_FALSE(cup::in_cylinder(bottom, tilted_top, 0.05, Eigen::Vector3d(0.1, 0, 0.06)));
+}
+
+TEST_F(DrinkingTaskTest, ObservationFollowsTheReferenceLayoutInTheRobotFrame) {
+  DrinkingTask task(assets_);
+  Eigen::VectorXd obs;
+  task.reset(1001, obs);
+  ASSERT_EQ(obs.size(), 25);
+  EXPECT_EQ(task.observation_size(), 25);
+  EXPECT_EQ(task.action_size(), 7);
+  EXPECT_TRUE(task.start_pose_collision_free());
+  const Eigen::Isometry3d to_robot = assets_->robot.base.inverse();
+  const Eigen::Isometry3d cup = to_robot * task.cup_pose();  // the cup base, not its top
+  EXPECT_LT((obs.segment<3>(0) - cup.translation()).norm(), 1e-9);
+  const Eigen::Quaterniond q(obs[6], obs[3], obs[4], obs[5]);
+  EXPECT_NEAR(q.norm(), 1.0, 1e-9);
+  EXPECT_GE(obs[6], 0.0);
+  EXPECT_TRUE(q.toRotationMatrix().isApprox(cup.linear(), 1e-9));
+  EXPECT_LT((obs.segment<3>(7) - (cup.translation() - to_robot * task.mouth_position())).norm(),
+            1e-9);
+  for (int a = 0; a < 7; ++a) {
+    EXPECT_GE(obs[10 + a], -M_PI);
+    EXPECT_LT(obs[10 + a], M_PI);
+    const double measured = task.robot().joint_position(assets_->robot.arm_joints[a]);
+    EXPECT_NEAR(std::remainder(obs[10 + a] - measured, 2 * M_PI), 0.0, 1e-9);
+  }
+  EXPECT_NEAR(Eigen::Vector4d(obs.segment<4>(20)).norm(), 1.0, 1e-9);
+  EXPECT_GE(obs[24], 0.0);
+  // The cup starts upright: its axis (top - bottom) is world up within the IK tolerance.
+  const Eigen::Vector3d axis = (task.cup_top_centre() - task.cup_bottom_centre()).normalized();
+  EXPECT_GT(axis.z(), 0.99);
+}
+
+TEST_F(DrinkingTaskTest, SixtyFourWaterSpheresSettleInTheCup) {
+  EXPECT_EQ(assets_->config.water_count(), 64);
+  EXPECT_EQ(assets_->config.success_count(), 48);
+  DrinkingTask task(assets_);
+  Eigen::VectorXd obs;
+  task.reset(3, obs);
+  ASSERT_EQ(task.water_positions().size(), 64u);
+  // Under the stack (10 solver iterations, contact ERP 0.08) a few spheres of the bottom layer
+  // sink up to a few mm into the floor, below the predicate's bottom centre; every sphere is in the
+  // cylinder once it is extended 5 mm below the floor.
+  EXPECT_GE(count_in_cup(task), 60);
+  const Eigen::Vector3d bottom = task.cup_bottom_centre(), top = task.cup_top_centre();
+  const Eigen::Vector3d axis = (top - bottom).normalized();
+  for (const Eigen::Vector3d& p : task.water_positions()) {
+    EXPECT_TRUE(cup::in_cylinder(bottom - 0.005 * axis, top, cup::kPredicateRadius, p));
+    // Settled: on the floor or on each other, below the spawn height (7.5 cm above the base).
+    EXPECT_LT(p.z() - bottom.z(), 0.07);
+  }
+}
+
+TEST_F(DrinkingTaskTest, RewardIsTheSumOfItsTermsAndMatchesHandComputedTerms) {
+  DrinkingTask task(assets_);
+  Eigen::VectorXd obs;
+  task.reset(7, obs);
+  StepInfo info;
+  const Eigen::VectorXd action = Eigen::VectorXd::Constant(7, 2.0);  // clipped for control only
+  const double reward = task.step(action, obs, info);
+  double sum = 0;
+  for (const RewardTerm& t : info.reward_terms) sum += t.value;
+  EXPECT_DOUBLE_EQ(reward, sum);
+  EXPECT_EQ(info.reward_terms.size(), 9u);
+  EXPECT_NEAR(info.term("action"), -0.01 * action.norm(), 1e-12);
+  EXPECT_NEAR(info.term("distance"), -(task.mouth_position() - task.cup_top_centre()).norm(),
+              1e-12);
+  EXPECT_NEAR(info.term("tilt"), -0.1 * std::abs(task.cup_roll() - M_PI / 2), 1e-12);
+  EXPECT_NEAR(info.term("preference_force_nontarget"), -0.01 * info.force_on_human, 1e-12);
+  EXPECT_LE(info.term("preference_velocity"), 0.0);
+  EXPECT_EQ(info.term("water"), 0.0);
+}
+
+TEST_F(DrinkingTaskTest, WaterAtTheMouthIsDrunkAndSuccessNeedsExactlyFortyEight) {
+  DrinkingTask task(assets_);
+  Eigen::VectorXd obs;
+  task.reset(5, obs);
+  // One sphere per step, dropped from 4.9 cm above the mouth: it falls onto the mouth point in
+  // the 0.1 s of one control step and is drunk.
+  const Eigen::Vector3d drop = task.mouth_position() + Eigen::Vector3d(0, 0, 0.049);
+  StepInfo info;
+  for (int i = 0; i < 47; ++i) {
+    task.place_water(i, drop);
+    task.step(Eigen::VectorXd::Zero(7), obs, info);
+    ASSERT_EQ(info.food_in_mouth, i + 1);
+    EXPECT_NEAR(info.term("water"), 10.0, 1e-9);
+    EXPECT_LT(info.term("preference_food_velocity"), 0.0);  // it arrives moving
+  }
+  EXPECT_FALSE(info.success);
+  task.place_water(47, drop);
+  task.step(Eigen::VectorXd::Zero(7), obs, info);
+  EXPECT_EQ(info.food_in_mouth, 48);
+  EXPECT_TRUE(info.success);
+  task.step(Eigen::VectorXd::Zero(7), obs, info);
+  EXPECT_EQ(info.term("water"), 0.0);
+  EXPECT_TRUE(info.success);  // monotone
+}
+
+TEST_F(DrinkingTaskTest, WaterFarFromTheCupIsSpilledOnceAndWaterInTheCupIsNot) {
+  DrinkingTask task(assets_);
+  Eigen::VectorXd obs;
+  task.reset(9, obs);
+  const int in_cup_before = count_in_cup(task);
+  // On the floor, far from cup and mouth.
+  task.place_water(0, Eigen::Vector3d(0.5, -1.0, 0.006));
+  task.place_water(1, Eigen::Vector3d(0.6, -1.0, 0.006));
+  StepInfo info;
+  task.step(Eigen::VectorXd::Zero(7), obs, info);
+  EXPECT_EQ(info.food_spilled, 2);
+  EXPECT_NEAR(info.term("water"), -2.0, 1e-9);
+  task.step(Eigen::VectorXd::Zero(7), obs, info);
+  EXPECT_EQ(info.food_spilled, 2);  // counted once
+  EXPECT_EQ(info.term("water"), 0.0);
+  EXPECT_EQ(count_in_cup(task), in_cup_before - 2);
+}
+
+TEST_F(DrinkingTaskTest, WaterTouchingThePersonCountsAsAHitOnce) {
+  DrinkingTask task(assets_);
+  Eigen::VectorXd obs;
+  task.reset(11, obs);
+  // Dropped 15 cm above the head link's origin: it lands on the top of the head within the step.
+  const Eigen::Vector3d head = assets_->robot.base * Eigen::Vector3d(obs.segment<3>(17));
+  task.place_water(0, head + Eigen::Vector3d(0, 0, 0.15));
+  StepInfo info;
+  task.step(Eigen::VectorXd::Zero(7), obs, info);
+  EXPECT_EQ(info.term("preference_food_hit"), -1.0);
+  task.step(Eigen::VectorXd::Zero(7), obs, info);
+  EXPECT_EQ(info.term("preference_food_hit"), 0.0);
+}
+
+TEST_F(DrinkingTaskTest, WaterStaysInAStillUprightCupForTwoHundredSteps) {
+  Env env(std::make_unique<DrinkingTask>(assets_), EnvConfig{200, false});
+  env.reset(1001);
+  StepResult result;
+  do {
+    env.step(Eigen::VectorXd::Zero(7), result);
+  } while (!result.truncated);
+  EXPECT_EQ(result.info.food_spilled, 0);
+  EXPECT_EQ(result.info.food_in_mouth, 0);
+}
+
+TEST_F(DrinkingTaskTest, TippingTheCupSpillsTheWater) {
+  DrinkingTask task(assets_);
+  Eigen::VectorXd obs;
+  task.reset(13, obs);
+  StepInfo info;
+  Eigen::VectorXd tip = Eigen::VectorXd::Zero(7);
+  tip[6] = 1.0;  // joint 7 turns the cup about the forearm axis
+  for (int s = 0; s < 120 && info.food_spilled < 32; ++s) task.step(tip, obs, info);
+  EXPECT_GE(info.food_spilled, 32);
+  EXPECT_LT(count_in_cup(task), 32);
+}
+
+TEST_F(DrinkingTaskTest, SameSeedAndActionsGiveBitwiseIdenticalEpisodes) {
+  DrinkingTask a(assets_), b(assets_);
+  Eigen::VectorXd obs_a, obs_b;
+  StepInfo info_a, info_b;
+  a.reset(21, obs_a);
+  for (int s = 0; s < 5; ++s) a.step(Eigen::VectorXd::Constant(7, 0.7), obs_a, info_a);
+  a.reset(17, obs_a);  // a second episode on a used task
+  b.reset(17, obs_b);
+  ASSERT_EQ(obs_a, obs_b);
+  for (int s = 0; s < 15; ++s) {
+    const Eigen::VectorXd action = Eigen::VectorXd::Constant(7, std::sin(0.3 * s));
+    const double ra = a.step(action, obs_a, info_a);
+    const double rb = b.step(action, obs_b, info_b);
+    ASSERT_EQ(obs_a, obs_b) << "step " << s;
+    ASSERT_EQ(ra, rb) << "step " << s;
+  }
+}
+
+}  // namespace
+}  // namespace assistive_sim
