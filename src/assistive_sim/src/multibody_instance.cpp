@@ -11,6 +11,30 @@ btQuaternion to_bullet_rotation(const Eigen::Matrix3d& rotation) {
   return btQuaternion(q.x(), q.y(), q.z(), q.w());
 }
 
+// The island a joint row of `link` is solved in. Bullet takes it from the collider of the link or
+// of its parent; where neither has one (the human's massless joint links between two hinges) it is
+// -1, and btMultiBodyInplaceSolverIslandCallback drops the row: the joint's limit and motor did
+// nothing. Every dynamic link collider of a multibody shares one island, so any of them will do.
+int island_of(const btMultiBody& body, int link) {
+  const btMultiBodyLinkCollider* own =
+      link < 0 ? body.getBaseCollider() : body.getLink(link).m_collider;
+  if (own && own->getIslandTag() >= 0) return own->getIslandTag();
+  for (int l = 0; l < body.getNumLinks(); ++l) {
+    const btMultiBodyLinkCollider* collider = body.getLink(l).m_collider;
+    if (collider && collider->getIslandTag() >= 0) return collider->getIslandTag();
+  }
+  return -1;
+}
+
+/// A joint constraint (limit or motor) solved in its body's island even on collider-less links.
+template <class Constraint>
+class BodyIslandConstraint final : public Constraint {
+ public:
+  using Constraint::Constraint;
+  int getIslandIdA() const override { return island_of(*this->m_bodyA, this->m_linkA); }
+  int getIslandIdB() const override { return getIslandIdA(); }
+};
+
 }  // namespace
 
 MultiBodyInstance::MultiBodyInstance(World& world, const BodyDescription& body,
@@ -91,7 +115,7 @@ MultiBodyInstance::MultiBodyInstance(World& world, const BodyDescription& body,
   for (int j = 0; j < num_links; ++j) {
     const JointDescription& joint = body.joints[j];
     if (joint.type == JointType::kRevolute && joint.has_limits) {
-      limits_.push_back(std::make_unique<btMultiBodyJointLimitConstraint>(
+      limits_.push_back(std::make_unique<BodyIslandConstraint<btMultiBodyJointLimitConstraint>>(
           multibody_.get(), j, static_cast<btScalar>(joint.lower),
           static_cast<btScalar>(joint.upper)));
       world.dynamics().addMultiBodyConstraint(limits_.back().get());
@@ -166,7 +190,7 @@ void MultiBodyInstance::set_position_targets(const std::vector<int>& joints,
     if (joint.has_limits) target = std::clamp(target, joint.lower, joint.upper);
     auto& motor = motors_[j];
     if (!motor) {
-      motor = std::make_unique<btMultiBodyJointMotor>(multibody_.get(), j, 0, max_impulse);
+      motor = std::make_unique<BodyIslandConstraint<btMultiBodyJointMotor>>(multibody_.get(), j, 0, max_impulse);
       world_.dynamics().addMultiBodyConstraint(motor.get());
     }
     motor->setMaxAppliedImpulse(max_impulse);
