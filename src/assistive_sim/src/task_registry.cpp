@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "assistive_sim/arm_manipulation_task.hpp"
 #include "assistive_sim/bed_bathing_task.hpp"
 #include "assistive_sim/drinking_task.hpp"
 #include "assistive_sim/feeding_task.hpp"
@@ -9,7 +10,7 @@
 namespace assistive_sim {
 
 std::vector<std::string> registered_tasks() {
-  return {"feeding", "drinking", "bed_bathing"};
+  return {"feeding", "drinking", "arm_manipulation", "bed_bathing"};
 }
 
 TaskFactory task_factory(const std::string& name) {
@@ -20,6 +21,10 @@ TaskFactory task_factory(const std::string& name) {
   if (name == "drinking") {
     std::shared_ptr<const DrinkingAssets> assets = DrinkingAssets::load();
     return [assets] { return std::make_unique<DrinkingTask>(assets); };
+  }
+  if (name == "arm_manipulation") {
+    std::shared_ptr<const ArmManipulationAssets> assets = ArmManipulationAssets::load();
+    return [assets] { return std::make_unique<ArmManipulationTask>(assets); };
   }
   if (name == "bed_bathing") {
     std::shared_ptr<const BedBathingAssets> assets = BedBathingAssets::load();

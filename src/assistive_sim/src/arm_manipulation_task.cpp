@@ -1,0 +1,386 @@
+#include "assistive_sim/arm_manipulation_task.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <human_model/joint_index.hpp>
+#include <human_model/pose.hpp>
+#include <jaco_model/jaco.hpp>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "assistive_sim/observation.hpp"
+#include "assistive_sim/props.hpp"
+
+namespace assistive_sim {
+
+namespace props {
+
+LinkDescription scooper() {
+  LinkDescription link;
+  link.name = "scooper";
+  link.mass = 1.0;  // arm_manipulation.py
+  auto at = [](double x, double y, double z) {
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    t.translation() = Eigen::Vector3d(x, y, z);
+    return t;
+  };
+  link.collision.push_back(Shape::box({0.20, 0.008, 0.14}, at(0.10, 0.0, 0.0)));     // blade
+  link.collision.push_back(Shape::box({0.008, 0.03, 0.14}, at(0.004, 0.015, 0.0)));  // back lip
+  // The handle runs from the end-effector origin, tool (-0.14, 0.075, 0) (§4.3 offset seen from
+  // the tool), down to the blade's back edge.
+  Eigen::Isometry3d handle = at(-0.07, 0.0375, 0.0);
+  handle.rotate(Eigen::AngleAxisd(std::atan2(-0.075, 0.14), Eigen::Vector3d::UnitZ()));
+  link.collision.push_back(Shape::box({std::hypot(0.14, 0.075), 0.02, 0.03}, handle));
+  // Inertia of the blade plate about its centre (the blade carries most of the volume).
+  link.com_frame = at(0.10, 0.0, 0.0);
+  const Eigen::Vector3d size(0.20, 0.008, 0.14);
+  link.principal_inertia = link.mass / 12.0 *
+                           Eigen::Vector3d(size.y() * size.y() + size.z() * size.z(),
+                                           size.x() * size.x() + size.z() * size.z(),
+                                           size.x() * size.x() + size.y() * size.y());
+  return link;
+}
+
+}  // namespace props
+
+namespace {
+
+const std::string kName = "arm_manipulation";
+
+// Collision groups: the right arm's links 3-9 touch the rest of the body (human_creation.py keeps
+// right arm vs base and links 10-41); its pecs links 0-2 touch only the robot and the furniture.
+constexpr int kGroupRobot = 1, kGroupStatic = 2, kGroupBody = 4, kGroupArm = 8, kGroupArmRoot = 16;
+constexpr int kMaskAll = -1;
+
+ArmManipulationAssets::Person make_person(const HumanRig& rig) {
+  ArmManipulationAssets::Person person;
+  const BodyDescription& body = rig.description;
+  person.arm.name = body.name + "_right_arm";
+  LinkDescription root = body.links[0];
+  root.collision.clear();  // the chest stays in the static body
+  person.arm.links.push_back(root);
+  person.arm_link_in_body.push_back(0);
+  std::vector<int> arm_index(body.links.size(), -1);
+  arm_index[0] = 0;
+  for (int joint : human_model::kRightArmJoints) {
+    const int j = rig.joint_of[joint];
+    const int link = j + 1;  // joints[j] connects links[j + 1]
+    JointDescription description = body.joints[j];
+    if (arm_index[description.parent_link] < 0) {
+      throw std::logic_error("ArmManipulationAssets: right-arm joint '" + description.name +
+                             "' hangs from a link outside the arm chain");
+    }
+    description.parent_link = arm_index[description.parent_link];
+    person.arm.joints.push_back(description);
+    person.arm.links.push_back(body.links[link]);
+    arm_index[link] = static_cast<int>(person.arm.links.size()) - 1;
+    person.arm_link_in_body.push_back(link);
+    person.arm_joints.push_back(static_cast<int>(person.arm.joints.size()) - 1);
+  }
+  person.without_arm = body;
+  for (std::size_t a = 1; a < person.arm_link_in_body.size(); ++a) {
+    person.without_arm.links[person.arm_link_in_body[a]].collision.clear();
+  }
+  return person;
+}
+
+}  // namespace
+
+std::shared_ptr<const ArmManipulationAssets> ArmManipulationAssets::load(
+    const ArmManipulationConfig& config) {
+  auto assets = std::make_shared<ArmManipulationAssets>();
+  assets->config = config;
+  RobotRigOptions options;
+  options.tool = jaco_model::jaco::Tool::kScooper;
+  options.tool_link = props::scooper();
+  options.tool_name = "scooper";
+  options.placement = jaco_model::jaco::Task::kArmManipulation;
+  options.finger_opening = config.finger_opening;
+  assets->robot = RobotRig::load(options);
+  assets->humans = HumanRigs::load();
+  assets->furniture = BedFurniture::make();
+  for (int s = 0; s < 2; ++s) assets->persons[s] = make_person(assets->humans.rigs[s]);
+  return assets;
+}
+
+struct ArmManipulationTask::Scene {
+  explicit Scene(const WorldConfig& config) : world(config) {}
+  World world;
+  std::unique_ptr<BedFurnitureInstance> furniture;
+  std::unique_ptr<StaticBody> body;  // the person without the right arm
+  std::unique_ptr<MultiBodyInstance> arm, robot;
+};
+
+ArmManipulationTask::ArmManipulationTask(std::shared_ptr<const ArmManipulationAssets> assets)
+    : assets_(std::move(assets)),
+      robot_shapes_(assets_->robot.body, true),
+      furniture_shapes_(*assets_->furniture),
+      kinematics_data_(assets_->robot.kinematics) {
+  for (int s = 0; s < 2; ++s) {
+    const ArmManipulationAssets::Person& person = assets_->persons[s];
+    body_com_shapes_[s] = std::make_unique<BulletShapes>(assets_->humans.rigs[s].description, true);
+    arm_shapes_[s] = std::make_unique<BulletShapes>(person.arm, true);
+    without_arm_shapes_[s] = std::make_unique<BulletShapes>(person.without_arm, false);
+  }
+}
+
+ArmManipulationTask::~ArmManipulationTask() = default;
+
+const std::string& ArmManipulationTask::name() const {
+  return kName;
+}
+
+double ArmManipulationTask::arm_score(const Eigen::Vector3d& elbow, const Eigen::Vector3d& stomach,
+                                      const Eigen::Vector3d& wrist, const Eigen::Vector3d& waist) {
+  return -(elbow - stomach).norm() - (wrist - waist).norm();
+}
+
+MultiBodyInstance& ArmManipulationTask::robot() {
+  if (!scene_) throw std::logic_error("ArmManipulationTask: reset() first");
+  return *scene_->robot;
+}
+
+MultiBodyInstance& ArmManipulationTask::human_arm() {
+  if (!scene_) throw std::logic_error("ArmManipulationTask: reset() first");
+  return *scene_->arm;
+}
+
+Eigen::Vector3d ArmManipulationTask::landmark(human_model::Landmark landmark) const {
+  if (!scene_) throw std::logic_error("ArmManipulationTask: reset() first");
+  return assets_->humans.rigs[sex_].landmark(landmark, human_poses_);
+}
+
+Eigen::Isometry3d ArmManipulationTask::tool_pose() const {
+  if (!scene_) throw std::logic_error("ArmManipulationTask: reset() first");
+  return scene_->robot->link_pose(assets_->robot.tool_link);
+}
+
+void ArmManipulationTask::update_human_poses() {
+  const std::vector<int>& in_body = assets_->persons[sex_].arm_link_in_body;
+  for (std::size_t a = 1; a < in_body.size(); ++a) {
+    human_poses_[in_body[a]] = scene_->arm->link_pose(static_cast<int>(a));
+  }
+}
+
+void ArmManipulationTask::reset(std::uint64_t seed, Eigen::VectorXd& observation) {
+  const ArmManipulationConfig& c = assets_->config;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+
+  // The person: sex, impairment ('no_tremor'), the supine pose with its joint noise.
+  sex_ = HumanRigs::draw(rng);
+  const HumanRig& rig = assets_->humans.rigs[sex_];
+  const ArmManipulationAssets::Person& person = assets_->persons[sex_];
+  human_model::ImpairmentRequest impairment_request;
+  impairment_request.choices = c.impairments;
+  impairment_request.controllable_joints.assign(human_model::kRightArmJoints.begin(),
+                                                human_model::kRightArmJoints.end());
+  impairment_ = human_model::draw_impairment(impairment_request, rng);
+  const human_model::JointLimits limits =
+      human_model::scaled_limits(rig.body, impairment_.limit_scale);
+  const human_model::Configuration pose = human_model::supine_bed_pose(
+      rig.body, limits, human_model::arm_manipulation_base_position(), rng);
+
+  // 100 steps at gravity -1 with the motors off, bed friction 5 (a world of its own).
+  BedSceneConfig bed;
+  bed.bed_friction = c.settle_bed_friction;
+  bed.human_base_position = human_model::arm_manipulation_base_position();
+  bed.settle_gravity = c.settle_gravity;
+  bed.settle_steps = c.settle_steps;
+  bed.nightstand_anchor = c.nightstand_anchor;
+  Eigen::VectorXd description_q =
+      Eigen::VectorXd::Zero(static_cast<Eigen::Index>(rig.description.joints.size()));
+  for (int i = 0; i < human_model::kNumJoints; ++i) description_q[rig.joint_of[i]] = pose.q[i];
+  SettledHuman settled;
+  settle_supine_human(*assets_->furniture, furniture_shapes_, bed, rig.description,
+                      *body_com_shapes_[sex_], pose.base.transform(), description_q, settled);
+
+  // The task's world: bed (friction 0.3 from now on), the frozen body, the raised right arm.
+  scene_.reset();
+  arm_body_ = person.arm;
+  for (std::size_t a = 0; a < person.arm_joints.size(); ++a) {
+    JointDescription& joint = arm_body_.joints[person.arm_joints[a]];
+    joint.lower = limits.lower[static_cast<Eigen::Index>(a)];
+    joint.upper = limits.upper[static_cast<Eigen::Index>(a)];
+  }
+  scene_ = std::make_unique<Scene>(WorldConfig{});
+  World& world = scene_->world;
+  BedSceneTags tags;
+  tags.ground_entity = kGround;
+  tags.furniture_entity = kFurniture;
+  tags.human_entity = kHuman;
+  tags.static_group = kGroupStatic;
+  tags.static_mask = kGroupRobot | kGroupArm | kGroupArmRoot;
+  scene_->furniture = std::make_unique<BedFurnitureInstance>(world, *assets_->furniture,
+                                                             furniture_shapes_, bed, tags);
+  scene_->furniture->set_bed_friction(c.bed_friction);
+  scene_->body = std::make_unique<StaticBody>(world, person.without_arm, *without_arm_shapes_[sex_],
+                                              kHuman, kGroupBody, kGroupRobot | kGroupArm);
+  scene_->body->set_link_poses(settled.link_poses);
+  human_poses_ = settled.link_poses;
+
+  MultiBodyOptions arm_options;
+  arm_options.base_pose = settled.link_poses[0];
+  arm_options.entity = kHuman;
+  arm_options.collision_group = kGroupArm;
+  arm_options.collision_mask = kGroupStatic | kGroupBody | kGroupRobot;
+  scene_->arm =
+      std::make_unique<MultiBodyInstance>(world, arm_body_, *arm_shapes_[sex_], arm_options);
+  MultiBodyInstance& arm = *scene_->arm;
+  for (int a = 0; a <= human_model::link::kRightPecs; ++a) {
+    btMultiBodyLinkCollider* collider = arm.multibody().getLink(a).m_collider;
+    if (!collider) continue;
+    world.dynamics().removeCollisionObject(collider);
+    world.dynamics().addCollisionObject(collider, kGroupArmRoot, kGroupStatic | kGroupRobot);
+  }
+  Eigen::VectorXd human_q(human_model::kNumJoints);
+  for (int i = 0; i < human_model::kNumJoints; ++i) human_q[i] = settled.q[rig.joint_of[i]];
+  human_model::raise_right_arm_for_manipulation(limits, human_q);
+  Eigen::VectorXd arm_q(static_cast<Eigen::Index>(person.arm_joints.size()));
+  for (std::size_t a = 0; a < person.arm_joints.size(); ++a) {
+    arm_q[static_cast<Eigen::Index>(a)] = human_q[static_cast<Eigen::Index>(a)];
+  }
+  arm.reset_joints(person.arm_joints, arm_q);
+  arm.set_position_targets(person.arm_joints, arm_q, c.arm_motor_kp,
+                           c.arm_motor_force * impairment_.strength);
+  world.set_gravity(&arm.multibody(), Eigen::Vector3d(0, 0, c.settle_gravity));
+  for (int s = 0; s < c.arm_fall_steps; ++s) world.step();
+  world.set_gravity(&arm.multibody(), Eigen::Vector3d(0, 0, c.gravity));
+  update_human_poses();
+
+  // The robot: base-pose search on the start pose and the arm landmarks (§2.3, §2.4).
+  const RobotRig& robot_rig = assets_->robot;
+  BasePlacementRequest request;
+  request.frame = robot_rig.ik_frame;
+  request.q_seed = robot_rig.nominal_kinematics_q();
+  request.nominal_position = robot_rig.base.translation();
+  request.candidates = c.base_candidates;
+  request.start_pose = robot_rig.ik_target;
+  request.start_pose.translation() = c.start_position;
+  for (int a = 0; a < 3; ++a) request.start_pose.translation()[a] += c.start_jitter * unit(rng);
+  using human_model::Landmark;
+  for (Landmark goal :
+       {Landmark::kRightWrist, Landmark::kWaist, Landmark::kRightElbow, Landmark::kStomach}) {
+    request.goals.push_back(rig.landmark(goal, human_poses_));
+  }
+  request.seed = rng();
+  find_base_placement(robot_rig.kinematics, kinematics_data_, request, base_);
+  scene_->furniture->add_nightstand(base_.offset);
+
+  Eigen::VectorXd robot_q =
+      Eigen::VectorXd::Zero(static_cast<Eigen::Index>(robot_rig.body.joints.size()));
+  robot_rig.kinematics_to_robot(base_.q_start, robot_q);
+  for (int finger : robot_rig.finger_joints) robot_q[finger] = robot_rig.finger_opening;
+  RobotSpawnOptions spawn;
+  spawn.base = base_.base;
+  spawn.entity = kRobot;
+  spawn.tool_entity = kTool;
+  spawn.collision_group = kGroupRobot;
+  spawn.collision_mask = kMaskAll;
+  scene_->robot = spawn_robot(world, robot_rig, robot_shapes_, robot_q, spawn, c.gains);
+
+  best_score_ = arm_score(landmark(Landmark::kRightElbow), landmark(Landmark::kStomach),
+                          landmark(Landmark::kRightWrist), landmark(Landmark::kWaist));
+  tool_total_force_ = force_on_human_ = 0.0;
+  observe(observation);
+}
+
+double ArmManipulationTask::tool_force_with(int entity) const {
+  return scene_->world.normal_force_between(kTool, entity);
+}
+
+double ArmManipulationTask::step(const Eigen::VectorXd& action, Eigen::VectorXd& observation,
+                                 StepInfo& info) {
+  if (!scene_) throw std::logic_error("ArmManipulationTask: step() before reset()");
+  const ArmManipulationConfig& c = assets_->config;
+  World& world = scene_->world;
+  MultiBodyInstance& robot = *scene_->robot;
+  apply_arm_action(assets_->robot, robot, action, c.gains, arm_target_);
+  for (int s = 0; s < c.gains.frame_skip; ++s) world.step();
+  update_human_poses();
+
+  // Forces (env.py / arm_manipulation.py): tool on the person, robot on the person, the tool's
+  // contacts with anything; pressure = tool force / tool-human contact points within 0.01 m.
+  const double tool_on_human = tool_force_with(kHuman);
+  const double robot_on_human = world.normal_force_between(kRobot, kHuman);
+  tool_total_force_ = tool_on_human + tool_force_with(kFurniture) + tool_force_with(kGround);
+  force_on_human_ = tool_on_human + robot_on_human;
+  int pressure_points = 0;
+  btDispatcher& dispatcher = *world.dynamics().getDispatcher();
+  for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
+    const int a = World::tag_of(*manifold->getBody0()).entity;
+    const int b = World::tag_of(*manifold->getBody1()).entity;
+    if (!((a == kTool && b == kHuman) || (a == kHuman && b == kTool))) continue;
+    for (int p = 0; p < manifold->getNumContacts(); ++p) {
+      if (manifold->getContactPoint(p).getDistance() <= c.pressure_distance) ++pressure_points;
+    }
+  }
+
+  using human_model::Landmark;
+  const Eigen::Vector3d elbow = landmark(Landmark::kRightElbow);
+  const Eigen::Vector3d wrist = landmark(Landmark::kRightWrist);
+  const double score =
+      arm_score(elbow, landmark(Landmark::kStomach), wrist, landmark(Landmark::kWaist));
+  best_score_ = std::max(best_score_, score);
+  const double tool_to_elbow = (tool_pose().translation() - elbow).norm();
+
+  info.reward_terms.clear();
+  info.reward_terms.push_back({"distance_human", c.distance_human_weight * score});
+  // The single tool plays both of the original's tools: 2 x 0.25 on the tool-elbow distance.
+  info.reward_terms.push_back(
+      {"distance_end_effector", -2.0 * c.distance_end_effector_weight * tool_to_elbow});
+  info.reward_terms.push_back({"action", -c.action_weight * action.norm()});
+  HumanPreferenceInputs preference;
+  preference.end_effector_speed =
+      robot.link_linear_velocity(assets_->robot.end_effector_link).norm();
+  preference.nontarget_force = robot_on_human;  // total - tool
+  preference.tool_force = tool_on_human;
+  append_human_preference_terms(c.preferences, preference, info.reward_terms);
+  const double pressure = pressure_points > 0 ? tool_on_human / pressure_points : 0.0;
+  info.reward_terms.push_back(
+      {"preference_high_pressure", -c.preferences.high_pressures_weight * pressure});
+  double reward = 0.0;
+  for (const RewardTerm& t : info.reward_terms) reward += t.value;
+  info.food_in_mouth = 0;
+  info.food_spilled = 0;
+  info.force_on_human = force_on_human_;
+  info.success = best_score_ >= c.task_success_threshold;
+  observe(observation);
+  return reward;
+}
+
+void ArmManipulationTask::observe(Eigen::VectorXd& observation) {
+  using O = ArmManipulationObservation;
+  observation.resize(O::kSize);
+  const Eigen::Isometry3d to_robot = base_.base.inverse();
+  MultiBodyInstance& robot = *scene_->robot;
+  write_pose(to_robot * tool_pose(), observation, O::kToolPose);
+  for (int a = 0; a < 7; ++a) {
+    observation[O::kJoints + a] =
+        wrap_angle(robot.joint_position(assets_->robot.arm_joints[static_cast<std::size_t>(a)]));
+  }
+  using human_model::Landmark;
+  int at = O::kLandmarks;
+  for (Landmark l : {Landmark::kRightShoulder, Landmark::kRightElbow, Landmark::kRightWrist,
+                     Landmark::kStomach, Landmark::kWaist}) {
+    observation.segment<3>(at) = to_robot * landmark(l);
+    at += 3;
+  }
+  observation[O::kToolForce] = tool_total_force_;
+  observation[O::kForceOnHuman] = force_on_human_;
+}
+
+SceneView ArmManipulationTask::scene_view() const {
+  SceneView view;
+  if (!scene_) return view;
+  view.world = &scene_->world;
+  view.entity_categories = {"robot", "tool", "human", "furniture", "ground"};
+  // Where the elbow and the wrist should go.
+  view.markers.push_back({"target", landmark(human_model::Landmark::kStomach), 0.02});
+  view.markers.push_back({"target", landmark(human_model::Landmark::kWaist), 0.02});
+  return view;
+}
+
+}  // namespace assistive_sim
