@@ -52,8 +52,8 @@ MatmulPlan plan_matmul(const Tensor& a, const Tensor& b) {
 }
 
 /// Linear layers with at least this many input rows (a training batch of tokens) run on
-/// panel_gemm; fewer rows (inference) keep Eigen, for which the weight transpose the forward
-/// product needs would cost as much as the product.
+/// panel_gemm as x W^T with W transposed once; fewer rows (an inference chunk) run it as W x^T,
+/// transposing only the rows, and keep Eigen for their backward pass.
 constexpr int64_t kPanelGemmMinRows = 64;
 
 }  // namespace
@@ -111,6 +111,8 @@ Tensor linear(const Tensor& x, const Tensor& weight, const Tensor& bias) {
   const float* bias_data = bias.defined() ? bias.data() : nullptr;
   const int64_t macs = rows * in * out_features;
   const bool panel = rows >= kPanelGemmMinRows && detail::panel_gemm_available();
+  const bool few_rows =
+      !panel && rows > detail::kSmallLinearMaxRows && detail::panel_gemm_available();
   if (panel) {
     // y = bias + x W^T, with W^T (in, out) packed once so panel_gemm reads rows of it.
     FloatBuffer weight_t(static_cast<size_t>(in * out_features));
@@ -124,6 +126,23 @@ Tensor linear(const Tensor& x, const Tensor& weight, const Tensor& bias) {
       }
       detail::panel_gemm(r1 - r0, out_features, in, x.data() + r0 * in, in, 1, weight_t.data(),
                          out_features, y.data(), out_features);
+    });
+  } else if (few_rows) {
+    // y^T = W x^T (+ bias per row of y^T): only these few rows of x and y are transposed, and
+    // W is read as it is, where the training-batch path's W^T would cost as much as the product.
+    detail::parallel_rows(rows, macs, [&](int64_t r0, int64_t r1) {
+      const int64_t n = r1 - r0;
+      FloatBuffer x_t(static_cast<size_t>(in * n));
+      FloatBuffer y_t(static_cast<size_t>(out_features * n));
+      matrix(x_t.data(), in, n) = matrix(x.data() + r0 * in, n, in).transpose();
+      auto yt = matrix(y_t.data(), out_features, n);
+      if (bias_data != nullptr) {
+        yt.colwise() = Eigen::Map<const Eigen::VectorXf>(bias_data, out_features);
+      } else {
+        yt.setZero();
+      }
+      detail::panel_gemm(out_features, n, in, weight.data(), in, 1, x_t.data(), n, y_t.data(), n);
+      matrix(out.data() + r0 * out_features, n, out_features) = yt.transpose();
     });
   } else if (!detail::small_linear(x.data(), weight.data(), bias_data, out.data(), rows,
                                    out_features, in)) {

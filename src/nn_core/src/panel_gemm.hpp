@@ -1,8 +1,9 @@
 #pragma once
 // An AVX-512 GEMM for the shapes of a training step (hundreds to thousands of rows, 7 to 1024
-// columns): C += A B with A read through strides (so A may be a transpose without a copy) and B
-// row-major. Eigen's GEMM repacks both operands on every call and reaches about half of what
-// this register-blocked kernel does on them (see the package README).
+// columns) and of a transposed inference product (7 to 1024 rows, 5 to 63 columns): C += A B with
+// A read through strides (so A may be a transpose without a copy) and B row-major. Eigen's GEMM
+// repacks both operands on every call and reaches about half of what this register-blocked
+// kernel does on them (see the package README).
 
 #include <cstdint>
 

@@ -96,11 +96,15 @@ TEST(Linear, FewRowKernelAgreesWithTheBatchedProduct) {
   }
 }
 
-TEST(Linear, TrainingBatchKernelMatchesDoublePrecisionProductsAndGradients) {
-  // Enough rows for the panel kernel (>= 64), with row and column counts that leave partial
-  // register blocks (rows % 8, columns % 32) and a depth over one pass (> 256).
+TEST(Linear, PanelKernelPathsMatchDoublePrecisionProductsAndGradients) {
+  // Training batches (>= 64 rows: x W^T) and inference chunks (5 to 63 rows: W x^T), with row
+  // and column counts that leave partial register blocks of both widths (8 x 32 and 16 x 16)
+  // and a depth over one pass (> 256).
   for (const auto& [rows, in, out] : {std::tuple<int64_t, int64_t, int64_t>{70, 37, 45},
-                                      std::tuple<int64_t, int64_t, int64_t>{129, 300, 7}}) {
+                                      std::tuple<int64_t, int64_t, int64_t>{129, 300, 7},
+                                      std::tuple<int64_t, int64_t, int64_t>{16, 37, 45},
+                                      std::tuple<int64_t, int64_t, int64_t>{40, 300, 7},
+                                      std::tuple<int64_t, int64_t, int64_t>{5, 20, 33}}) {
     Generator g(static_cast<uint64_t>(rows));
     Tensor x = Tensor::randn(Shape{rows, in}, g).set_requires_grad();
     Tensor w = Tensor::randn(Shape{out, in}, g).set_requires_grad();
