@@ -6,45 +6,15 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "ddpm_policy/hdf5_handle.hpp"
 #include "eval/atomic_file.hpp"
 
 namespace distill_pipeline {
 
 namespace {
 
-// Owns one HDF5 identifier.
-class Handle {
- public:
-  Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
-  Handle(Handle&& other) noexcept : id_(other.id_), close_(other.close_) { other.id_ = -1; }
-  Handle(const Handle&) = delete;
-  Handle& operator=(const Handle&) = delete;
-  ~Handle() {
-    if (id_ >= 0) close_(id_);
-  }
-  hid_t get() const { return id_; }
-  bool valid() const { return id_ >= 0; }
-
- private:
-  hid_t id_;
-  herr_t (*close_)(hid_t);
-};
-
-// Silences HDF5's error-stack printing while it lives; errors are reported by exceptions.
-class QuietHdf5Errors {
- public:
-  QuietHdf5Errors() {
-    H5Eget_auto2(H5E_DEFAULT, &function_, &data_);
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  }
-  ~QuietHdf5Errors() { H5Eset_auto2(H5E_DEFAULT, function_, data_); }
-  QuietHdf5Errors(const QuietHdf5Errors&) = delete;
-  QuietHdf5Errors& operator=(const QuietHdf5Errors&) = delete;
-
- private:
-  H5E_auto2_t function_ = nullptr;
-  void* data_ = nullptr;
-};
+using ddpm_policy::Hdf5Handle;
+using ddpm_policy::QuietHdf5Errors;
 
 void check(herr_t status, const std::string& what) {
   if (status < 0) throw std::runtime_error(what);
@@ -52,23 +22,23 @@ void check(herr_t status, const std::string& what) {
 
 // A creation property list without modification times, so that equal datasets give equal bytes
 // (the manifest's checksums then reproduce across runs).
-Handle untimed(hid_t property_class) {
-  Handle properties(H5Pcreate(property_class), H5Pclose);
+Hdf5Handle untimed(hid_t property_class) {
+  Hdf5Handle properties(H5Pcreate(property_class), H5Pclose);
   H5Pset_obj_track_times(properties.get(), false);
   return properties;
 }
 
 hid_t create_group(hid_t parent, const char* name) {
-  const Handle properties = untimed(H5P_GROUP_CREATE);
+  const Hdf5Handle properties = untimed(H5P_GROUP_CREATE);
   return H5Gcreate2(parent, name, H5P_DEFAULT, properties.get(), H5P_DEFAULT);
 }
 
 void write_matrix(hid_t group, const char* name, hid_t type, const void* data, hsize_t rows,
                   hsize_t cols, const std::string& where) {
   const hsize_t dims[2] = {rows, cols};
-  Handle space(H5Screate_simple(cols == 0 ? 1 : 2, dims, nullptr), H5Sclose);
-  const Handle properties = untimed(H5P_DATASET_CREATE);
-  Handle dataset(
+  Hdf5Handle space(H5Screate_simple(cols == 0 ? 1 : 2, dims, nullptr), H5Sclose);
+  const Hdf5Handle properties = untimed(H5P_DATASET_CREATE);
+  Hdf5Handle dataset(
       H5Dcreate2(group, name, type, space.get(), H5P_DEFAULT, properties.get(), H5P_DEFAULT),
       H5Dclose);
   if (!dataset.valid()) throw std::runtime_error(where + ": cannot create dataset " + name);
@@ -78,15 +48,16 @@ void write_matrix(hid_t group, const char* name, hid_t type, const void* data, h
 
 void write_scalar_attribute(hid_t object, const char* name, hid_t type, const void* value,
                             const std::string& where) {
-  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-  Handle attribute(H5Acreate2(object, name, type, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  Hdf5Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  Hdf5Handle attribute(H5Acreate2(object, name, type, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                       H5Aclose);
   if (!attribute.valid()) throw std::runtime_error(where + ": cannot create attribute " + name);
   check(H5Awrite(attribute.get(), type, value), where + ": cannot write attribute " + name);
 }
 
 void write_text_attribute(hid_t object, const char* name, const std::string& text,
                           const std::string& where) {
-  Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+  Hdf5Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
   check(H5Tset_size(type.get(), H5T_VARIABLE), where + ": string type");
   check(H5Tset_cset(type.get(), H5T_CSET_UTF8), where + ": string type");
   const char* pointer = text.c_str();
@@ -119,14 +90,15 @@ void write_trajectory_dataset(const std::filesystem::path& path, const Trajector
   const std::string where = "trajectory dataset " + path.string();
   QuietHdf5Errors quiet;
   try {
-    Handle file(H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+    Hdf5Handle file(H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
+                    H5Fclose);
     if (!file.valid()) throw std::runtime_error(where + ": cannot create " + temporary.string());
-    Handle data(create_group(file.get(), "data"), H5Gclose);
+    Hdf5Handle data(create_group(file.get(), "data"), H5Gclose);
     std::int64_t total = 0;
     for (std::size_t i = 0; i < dataset.trajectories.size(); ++i) {
       const ppo::Trajectory& t = dataset.trajectories[i];
       const std::string name = "demo_" + std::to_string(i);
-      Handle demo(create_group(data.get(), name.c_str()), H5Gclose);
+      Hdf5Handle demo(create_group(data.get(), name.c_str()), H5Gclose);
       if (!demo.valid()) throw std::runtime_error(where + ": cannot create group " + name);
       const hsize_t length = t.length();
       write_matrix(demo.get(), "obs", H5T_NATIVE_FLOAT, t.observations.data(), length, t.obs_dim,
@@ -172,9 +144,9 @@ class Reader {
                hsize_t rows, hsize_t cols, std::vector<T>& out,
                hsize_t* read_cols = nullptr) const {
     const std::string full = group_name + "/" + name;
-    Handle set(H5Dopen2(group, name, H5P_DEFAULT), H5Dclose);
+    Hdf5Handle set(H5Dopen2(group, name, H5P_DEFAULT), H5Dclose);
     if (!set.valid()) fail("missing dataset " + full);
-    Handle space(H5Dget_space(set.get()), H5Sclose);
+    Hdf5Handle space(H5Dget_space(set.get()), H5Sclose);
     const int rank = H5Sget_simple_extent_ndims(space.get());
     hsize_t dims[2] = {0, 0};
     const int expected_rank = (cols == 0 && read_cols == nullptr) ? 1 : 2;
@@ -199,7 +171,7 @@ class Reader {
   T scalar_attribute(hid_t object, const std::string& object_name, const char* name,
                      hid_t type) const {
     if (H5Aexists(object, name) <= 0) fail(object_name + " lacks attribute " + name);
-    Handle attribute(H5Aopen(object, name, H5P_DEFAULT), H5Aclose);
+    Hdf5Handle attribute(H5Aopen(object, name, H5P_DEFAULT), H5Aclose);
     T value{};
     if (H5Aread(attribute.get(), type, &value) < 0) {
       fail("cannot read attribute " + object_name + "." + name);
@@ -209,8 +181,8 @@ class Reader {
 
   std::string text_attribute(hid_t object, const std::string& object_name, const char* name) const {
     if (H5Aexists(object, name) <= 0) fail(object_name + " lacks attribute " + name);
-    Handle attribute(H5Aopen(object, name, H5P_DEFAULT), H5Aclose);
-    Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+    Hdf5Handle attribute(H5Aopen(object, name, H5P_DEFAULT), H5Aclose);
+    Hdf5Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
     H5Tset_size(type.get(), H5T_VARIABLE);
     H5Tset_cset(type.get(), H5T_CSET_UTF8);
     char* text = nullptr;
@@ -232,10 +204,10 @@ TrajectoryDataset read_trajectory_dataset(const std::filesystem::path& path) {
   const Reader reader(path);
   if (!std::filesystem::is_regular_file(path)) reader.fail("no such file");
   QuietHdf5Errors quiet;
-  Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  Hdf5Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   if (!file.valid()) reader.fail("not an HDF5 file");
   if (H5Lexists(file.get(), "data", H5P_DEFAULT) <= 0) reader.fail("missing group data");
-  Handle data(H5Gopen2(file.get(), "data", H5P_DEFAULT), H5Gclose);
+  Hdf5Handle data(H5Gopen2(file.get(), "data", H5P_DEFAULT), H5Gclose);
   if (!data.valid()) reader.fail("data is not a group");
   TrajectoryDataset dataset;
   dataset.env_args = reader.text_attribute(data.get(), "data", "env_args");
@@ -251,7 +223,7 @@ TrajectoryDataset read_trajectory_dataset(const std::filesystem::path& path) {
       reader.fail("missing group " + group_name + " (data has " + std::to_string(info.nlinks) +
                   " members, expected demo_0 ... demo_" + std::to_string(info.nlinks - 1) + ")");
     }
-    Handle demo(H5Gopen2(data.get(), name.c_str(), H5P_DEFAULT), H5Gclose);
+    Hdf5Handle demo(H5Gopen2(data.get(), name.c_str(), H5P_DEFAULT), H5Gclose);
     ppo::Trajectory t;
     const auto num_samples = reader.scalar_attribute<std::int64_t>(demo.get(), group_name,
                                                                    "num_samples", H5T_NATIVE_INT64);
