@@ -82,6 +82,7 @@ if(BUILD_TESTING)
   include(GoogleTest)
   add_executable(test_distill_pipeline
     test/test_cli.cpp
+    test/test_ddpm_stage_resume.cpp
     test/test_pipeline_config.cpp
     test/test_pipeline_end_to_end.cpp
     test/test_progress.cpp
