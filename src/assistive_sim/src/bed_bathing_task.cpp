@@ -1,5 +1,7 @@
 #include "assistive_sim/bed_bathing_task.hpp"
 
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
@@ -70,18 +72,58 @@ int clean_targets(const std::vector<Eigen::Vector3d>& contacts,
   return count;
 }
 
+namespace {
+
+/// Surface points of `capsule` that touch `box`: the capsule's axis sampled every `spacing`, a
+/// sample's sphere of the capsule radius within `gap` of the box giving the sphere's point nearest
+/// the box. Appends to `out`; returns false when the pair is not a box and a capsule.
+bool capsule_box_patch(const fcl::CollisionObjectd& capsule, const fcl::CollisionObjectd& box,
+                       double spacing, double gap, std::vector<Eigen::Vector3d>& out) {
+  const auto* c = dynamic_cast<const fcl::Capsuled*>(capsule.collisionGeometry().get());
+  const auto* b = dynamic_cast<const fcl::Boxd*>(box.collisionGeometry().get());
+  if (!c || !b) return false;
+  const fcl::Transform3d& capsule_pose = capsule.getTransform();
+  const fcl::Transform3d box_inverse = box.getTransform().inverse();
+  const Eigen::Vector3d half = 0.5 * b->side;
+  const int samples = 1 + static_cast<int>(std::ceil(c->lz / spacing));
+  for (int i = 0; i <= samples; ++i) {
+    const double z = -0.5 * c->lz + c->lz * i / samples;
+    const Eigen::Vector3d centre = capsule_pose * Eigen::Vector3d(0, 0, z);
+    const Eigen::Vector3d local = box_inverse * centre;
+    const Eigen::Vector3d nearest_local = local.cwiseMax(-half).cwiseMin(half);
+    const Eigen::Vector3d to_box = box.getTransform() * nearest_local - centre;
+    const double distance = to_box.norm();
+    if (distance > c->radius + gap || distance == 0.0) continue;  // apart, or axis inside the box
+    out.push_back(centre + c->radius / distance * to_box);
+  }
+  return true;
+}
+
+}  // namespace
+
 void body_contact_points(const FclBody& cloth, const FclBody& human, int max_per_pair,
-                         std::vector<Eigen::Vector3d>& out) {
+                         double patch_spacing, double gap, std::vector<Eigen::Vector3d>& out) {
   if (max_per_pair < 1) {
     throw std::invalid_argument("body_contact_points: max_per_pair must be >= 1 (got " +
                                 std::to_string(max_per_pair) + ")");
+  }
+  if (!(patch_spacing > 0)) {
+    throw std::invalid_argument("body_contact_points: patch_spacing must be > 0 (got " +
+                                std::to_string(patch_spacing) + ")");
+  }
+  if (!(gap >= 0)) {
+    throw std::invalid_argument("body_contact_points: gap must be >= 0 (got " +
+                                std::to_string(gap) + ")");
   }
   out.clear();
   const fcl::CollisionRequestd request(static_cast<std::size_t>(max_per_pair), true);
   for (const auto& a : cloth.objects()) {
     if (!cloth.link_enabled(a.link)) continue;
+    fcl::AABBd reach = a.object.getAABB();
+    reach.expand(Eigen::Vector3d::Constant(gap));
     for (const auto& b : human.objects()) {
-      if (!human.link_enabled(b.link) || !a.object.getAABB().overlap(b.object.getAABB())) continue;
+      if (!human.link_enabled(b.link) || !reach.overlap(b.object.getAABB())) continue;
+      if (capsule_box_patch(b.object, a.object, patch_spacing, gap, out)) continue;
       fcl::CollisionResultd result;
       fcl::collide(&a.object, &b.object, request, result);
       for (std::size_t c = 0; c < result.numContacts(); ++c) out.push_back(result.getContact(c).pos);
@@ -313,7 +355,8 @@ double BedBathingTask::step(const Eigen::VectorXd& action, Eigen::VectorXd& obse
   wiper_fcl_.set_link_poses(tool_poses_);
   tool_poses_[0] = tool * props::wiper_cloth_frame();
   cloth_fcl_.set_link_poses(tool_poses_);
-  body_contact_points(cloth_fcl_, human, c.cloth_contacts, contacts_);
+  body_contact_points(cloth_fcl_, human, c.cloth_contacts, c.contact_patch_spacing,
+                      c.contact_gap, contacts_);
   measures.targets_cleaned = wipe(contacts_);
   measures.tool_distance = signed_body_distance(wiper_fcl_, human);
   measures.action_norm = action.norm();

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -132,20 +133,29 @@ TEST(BedBathingWiping, ClothContactsWithACapsuleLieOnItsSurfaceAndDistanceIsSign
 
   cloth_pose.translation() = Eigen::Vector3d(0, 0.05, 0.04 + 0.0025 - 0.002);  // 2 mm pressed in
   cloth.set_link_poses({cloth_pose});
-  body_contact_points(cloth, arm_body, 8, contacts);
+  body_contact_points(cloth, arm_body, 8, 0.01, 0.0, contacts);
   ASSERT_FALSE(contacts.empty());
+  double low = 1.0, high = -1.0;
   for (const Eigen::Vector3d& c : contacts) {
-    EXPECT_NEAR(std::hypot(c.x(), c.z()), 0.04, 0.003);  // on the arm's surface
-    EXPECT_NEAR(c.y(), 0.05, 0.045 + 1e-9);              // under the cloth
+    EXPECT_NEAR(std::hypot(c.x(), c.z()), 0.04, 0.003);  // on the arm (the cloth's edges: inside)
+    EXPECT_NEAR(c.y(), 0.05, 0.02 + 1e-9);               // under the cloth (4 cm across y)
+    low = std::min(low, c.y());
+    high = std::max(high, c.y());
   }
+  EXPECT_GT(high - low, 0.03);  // the patch spans the cloth, not one point
   EXPECT_NEAR(signed_body_distance(cloth, arm_body), -0.002, 5e-4);
 
   cloth_pose.translation().z() = 0.04 + 0.0025 + 0.01;  // 1 cm above the arm
   cloth.set_link_poses({cloth_pose});
-  body_contact_points(cloth, arm_body, 8, contacts);
+  body_contact_points(cloth, arm_body, 8, 0.01, 0.0, contacts);
   EXPECT_TRUE(contacts.empty());
   EXPECT_NEAR(signed_body_distance(cloth, arm_body), 0.01, 1e-6);
-  EXPECT_THROW(body_contact_points(cloth, arm_body, 0, contacts), std::invalid_argument);
+  EXPECT_THROW(body_contact_points(cloth, arm_body, 0, 0.01, 0.0, contacts), std::invalid_argument);
+  EXPECT_THROW(body_contact_points(cloth, arm_body, 8, 0.0, 0.0, contacts), std::invalid_argument);
+  EXPECT_THROW(body_contact_points(cloth, arm_body, 8, 0.01, -1.0, contacts), std::invalid_argument);
+  // Within the gap the cloth 1 cm above the arm touches it.
+  body_contact_points(cloth, arm_body, 8, 0.01, 0.011, contacts);
+  EXPECT_FALSE(contacts.empty());
 }
 
 TEST(BedBathingReward, TermsAreTheConfigWeightsTimesTheMeasures) {

@@ -32,6 +32,10 @@ struct BedBathingConfig {
       human_model::ImpairmentKind::kWeakness, human_model::ImpairmentKind::kTremor};
   double wipe_radius = 0.025;  // m, a target within this of a cloth contact is cleaned
   int cloth_contacts = 8;      // FCL contact points asked per cloth-link pair
+  double contact_patch_spacing = 0.01;  // m, axis sampling of the cloth's patch on an arm capsule
+  // m, a cloth-arm gap that still counts as touching: Bullet's solver holds a pressed cloth at
+  // the surface to within about a millimetre rather than inside it.
+  double contact_gap = 0.002;
   // config.ini [bed_bathing]
   double distance_weight = 1.0;
   double action_weight = 0.01;
@@ -77,10 +81,15 @@ int clean_targets(const std::vector<Eigen::Vector3d>& contacts,
                   const std::vector<Eigen::Vector3d>& targets, double radius,
                   std::vector<bool>& cleaned);
 
-/// Contact points (FCL, world) between every link of `cloth` and every link of `human`, at most
-/// `max_per_pair` per pair; `out` is overwritten.
+/// Contact points (world) of `cloth` on `human`, overwriting `out`. Where a box of the cloth meets
+/// a capsule of the person (the arm), the whole touching patch: the capsule surface points over
+/// its axis sampled every `patch_spacing` whose capsule-radius sphere is within `gap` of the box
+/// (FCL's box-capsule collision reports one point, PyBullet's manifold up to four over the
+/// contact, kept up to its breaking threshold). Other pairs: FCL's contact points of overlapping
+/// shapes, at most `max_per_pair`. Throws std::invalid_argument on max_per_pair < 1,
+/// patch_spacing <= 0 or gap < 0.
 void body_contact_points(const FclBody& cloth, const FclBody& human, int max_per_pair,
-                         std::vector<Eigen::Vector3d>& out);
+                         double patch_spacing, double gap, std::vector<Eigen::Vector3d>& out);
 
 /// Signed distance between two FCL bodies: the smallest surface distance, or minus the deepest
 /// penetration when they overlap (PyBullet getClosestPoints' distance).
