@@ -1,16 +1,71 @@
 // Stage eval: PPO (stochastic and deterministic) and the diffusion policy on the same
-// eval.episodes seeds, in parallel; one row per (policy, episode) in eval/episodes.csv.
+// eval.episodes seeds, in parallel; one row per (policy, episode) in eval/episodes.csv. The
+// first success and the first failure of each policy are replayed from their seeds with a scene
+// recorder (eval/recordings/), for the report's contact sheets and `eval_render`.
+#include <algorithm>
+
 #include "ddpm_policy/checkpoint.hpp"
 #include "distill_pipeline/diffusion_eval_policy.hpp"
 #include "distill_pipeline/ppo_eval_policy.hpp"
 #include "distill_pipeline/progress.hpp"
 #include "distill_pipeline/stages.hpp"
 #include "eval/atomic_file.hpp"
+#include "eval/episode_recording.hpp"
 #include "eval/episodes_csv.hpp"
 #include "eval/evaluation.hpp"
 #include "eval/sim_environment.hpp"
 
 namespace distill_pipeline {
+
+namespace {
+
+// Replays the first success and the first failure of every policy with a recorder. Episodes are
+// reproduced by their seed (fresh env and policy, Policy::reset(seed)); a replay that ends
+// differently from its evaluation is reported in the log, and its recording keeps its own
+// outcome. A task whose scene does not render gets no recordings.
+std::vector<std::string> record_chosen_episodes(const StageContext& context,
+                                                const std::vector<eval::NamedPolicy>& policies,
+                                                const eval::EvalReport& report,
+                                                const eval::EpisodeRequest& episode_request) {
+  const PipelineConfig& config = context.config;
+  const assistive_sim::TaskFactory make_task = assistive_sim::task_factory(config.task);
+  std::vector<std::string> outputs;
+  for (std::size_t p = 0; p < policies.size(); ++p) {
+    const std::vector<eval::EpisodeMetrics>& episodes = report.episodes[p];
+    for (const bool success : {true, false}) {
+      const auto chosen = std::find_if(episodes.begin(), episodes.end(),
+                                       [&](const eval::EpisodeMetrics& e) { return e.success == success; });
+      if (chosen == episodes.end()) continue;
+      eval::SimEnvironment environment(assistive_sim::Env(make_task(), env_config(config)));
+      environment.reset(chosen->seed);
+      if (environment.scene_view().world == nullptr) {
+        context.log << "eval: task " << config.task << " does not render; no episode recordings"
+                    << std::endl;
+        return outputs;
+      }
+      const std::unique_ptr<eval::Policy> policy = policies[p].make();
+      eval::EpisodeRecording recording;
+      const eval::EpisodeMetrics replay =
+          eval::record_episode(environment, *policy, chosen->seed, episode_request, config.task,
+                               policies[p].name, recording);
+      if (replay.success != chosen->success || replay.length != chosen->length) {
+        context.log << "eval: warning: the replay of " << policies[p].name << " seed "
+                    << chosen->seed << " ended differently from its evaluation (success "
+                    << replay.success << " vs " << chosen->success << ", length " << replay.length
+                    << " vs " << chosen->length << ")" << std::endl;
+      }
+      const std::string relative =
+          eval::recording_path("", eval::policy_slug(policies[p].name),
+                               static_cast<int>(chosen - episodes.begin()))
+              .string();
+      eval::write_recording(context.run.path(relative), recording);
+      outputs.push_back(relative);
+    }
+  }
+  return outputs;
+}
+
+}  // namespace
 
 std::vector<std::string> run_eval_stage(const StageContext& context) {
   const PipelineConfig& config = context.config;
@@ -45,7 +100,10 @@ std::vector<std::string> run_eval_stage(const StageContext& context) {
       },
       policies, request);
   eval::write_file_atomically(context.run.path(run_files::kEpisodes), eval::episodes_csv(report));
-  return {run_files::kEpisodes};
+  std::vector<std::string> outputs = {run_files::kEpisodes};
+  const auto outputs_recorded = record_chosen_episodes(context, policies, report, request.episode);
+  outputs.insert(outputs.end(), outputs_recorded.begin(), outputs_recorded.end());
+  return outputs;
 }
 
 }  // namespace distill_pipeline

@@ -1,5 +1,7 @@
 // Stage report: Table 1 of this run (eval/report.md, report.json) and its plots.
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -7,7 +9,9 @@
 
 #include "distill_pipeline/stages.hpp"
 #include "eval/atomic_file.hpp"
+#include "eval/episode_recording.hpp"
 #include "eval/episodes_csv.hpp"
+#include "eval/recording_renderer.hpp"
 #include "eval/report.hpp"
 #include "eval/svg_plot.hpp"
 
@@ -106,6 +110,42 @@ void write_plot_if_points(const std::filesystem::path& path, const eval::LinePlo
   }
 }
 
+// Contact sheets of the episodes the eval stage recorded (eval/recordings/<slug>_episode_K.json):
+// six keyframes side by side per episode, in eval/sheets/. Appends figures and the outputs.
+void write_contact_sheets(const RunDirectory& run, eval::Report& report,
+                          std::vector<std::string>& outputs) {
+  const std::filesystem::path directory = run.path("eval/recordings");
+  if (!std::filesystem::is_directory(directory)) return;
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(directory)) {
+    if (entry.path().extension() == ".json") files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  constexpr int kKeyframes = 6;
+  try {
+    for (const std::filesystem::path& file : files) {
+      const eval::EpisodeRecording recording = eval::read_recording(file);
+      eval::RenderOptions options;
+      options.width = 320;
+      options.height = 240;
+      eval::RecordingRenderer renderer(recording, options);
+      const std::string stem = file.stem().string();
+      const std::string relative = "eval/sheets/" + stem + ".png";
+      eval::write_png(run.path(relative), renderer.contact_sheet(kKeyframes));
+      outputs.push_back(relative);
+      const std::string episode = stem.substr(stem.rfind('_') + 1);
+      report.figures.push_back(
+          {recording.policy + ", episode " + episode + " (seed " + std::to_string(recording.seed) +
+               "): " + (recording.success ? "success" : "failure") + ", " +
+               std::to_string(kKeyframes) + " keyframes of " +
+               std::to_string(renderer.frame_count() - 1) + " steps",
+           "sheets/" + stem + ".png"});
+    }
+  } catch (const std::runtime_error& e) {  // no OSMesa context: the tables still matter
+    report.notes.push_back(std::string("Contact sheets not rendered: ") + e.what() + ".");
+  }
+}
+
 std::vector<std::string> write_report_files(const RunDirectory& run, const PipelineConfig& config,
                                             std::ostream* log) {
   using namespace run_files;
@@ -158,6 +198,8 @@ std::vector<std::string> write_report_files(const RunDirectory& run, const Pipel
           std::to_string(config.seed) + ").",
       "Config hash (SHA-256 of config.yaml): " + run.config_hash() + "."};
 
+  std::vector<std::string> outputs = {kReportMarkdown, kReportJson};
+  write_contact_sheets(run, report, outputs);
   eval::write_file_atomically(run.path(kReportMarkdown), eval::report_markdown(report));
   eval::write_file_atomically(run.path(kReportJson), eval::report_json(report));
 
@@ -184,7 +226,7 @@ std::vector<std::string> write_report_files(const RunDirectory& run, const Pipel
   }
   eval::write_file_atomically(run.path("eval/success_rates.svg"), eval::bar_plot_svg(bars));
   if (log != nullptr) *log << eval::report_markdown(report);
-  return {kReportMarkdown, kReportJson};
+  return outputs;
 }
 
 }  // namespace

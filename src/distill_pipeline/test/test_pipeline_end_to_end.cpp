@@ -12,6 +12,7 @@
 #include "distill_pipeline/pipeline.hpp"
 #include "distill_pipeline/stages.hpp"
 #include "distill_pipeline/trajectory_dataset.hpp"
+#include "eval/image.hpp"
 
 namespace {
 
@@ -92,6 +93,25 @@ TEST(PipelineEndToEnd, TinyPresetRunsEveryStageAndLeavesReportAndDatasets) {
     EXPECT_EQ(policy.at("episodes"), request.config.eval.episodes);
   }
   EXPECT_THAT(read(out / files::kReportMarkdown), testing::HasSubstr("| Feeding |"));
+
+  // The eval stage recorded a success or a failure of every policy, replayed exactly from their
+  // seeds, and the report shows a contact sheet of each with six keyframes.
+  EXPECT_THAT(log.str(), testing::Not(testing::HasSubstr("ended differently")));
+  const nlohmann::json& figures = report.at("figures");
+  EXPECT_GE(figures.size(), 3u);
+  for (const char* slug : {"ppo-stochastic", "ppo-deterministic", "diffusion"}) {
+    EXPECT_THAT(figures.dump(), testing::HasSubstr("sheets/" + std::string(slug) + "_episode_"))
+        << slug;
+  }
+  for (const nlohmann::json& figure : figures) {
+    const std::string path = figure.at("path");
+    EXPECT_THAT(read(out / files::kReportMarkdown), testing::HasSubstr("](" + path + ")"));
+    const eval::Image sheet = eval::read_png(out / "eval" / path);
+    EXPECT_EQ(sheet.width, 4 + 6 * (320 + 4)) << path;
+    const std::string recording = "eval/recordings/" +
+                                  std::filesystem::path(path).stem().string() + ".json";
+    EXPECT_TRUE(std::filesystem::is_regular_file(out / recording)) << recording;
+  }
 
   // The report command rebuilds the same report from the run directory alone.
   const std::string before = read(out / files::kReportJson);
