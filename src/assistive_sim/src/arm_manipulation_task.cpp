@@ -380,6 +380,10 @@ SceneView ArmManipulationTask::scene_view() const {
   // Where the elbow and the wrist should go.
   view.markers.push_back({"target", landmark(human_model::Landmark::kStomach), 0.02});
   view.markers.push_back({"target", landmark(human_model::Landmark::kWaist), 0.02});
+  // Fixed, from the foot of the bed on the person's left, above: the robot and the whole person.
+  view.camera.set = true;
+  view.camera.eye = Eigen::Vector3d(0.9, -2.2, 2.3);
+  view.camera.target = Eigen::Vector3d(-0.8, -0.2, 0.8);
   return view;
 }
 

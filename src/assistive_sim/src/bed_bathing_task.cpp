@@ -216,8 +216,8 @@ SceneView BedBathingTask::scene_view() const {
   }
   // Fixed, from the robot's side past the nightstand, above: robot, the arm and its targets.
   view.camera.set = true;
-  view.camera.eye = Eigen::Vector3d(-1.4, -1.6, 1.9);
-  view.camera.target = Eigen::Vector3d(-0.35, 0.1, 0.75);
+  view.camera.eye = Eigen::Vector3d(-1.7, -2.0, 2.1);
+  view.camera.target = Eigen::Vector3d(-0.3, -0.1, 0.7);
   return view;
 }
 

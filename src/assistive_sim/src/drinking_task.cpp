@@ -84,6 +84,20 @@ const std::string& DrinkingTask::name() const {
   return kName;
 }
 
+SceneView DrinkingTask::scene_view() const {
+  SceneView view;
+  if (!scene_) return view;
+  view.world = &scene_->world;
+  // Entity order; the cup proxy (a kinematic copy of the cup) is not drawn.
+  view.entity_categories = {"robot", "tool", "human", "furniture", "water", "ground", ""};
+  view.markers.push_back({"mouth", mouth_, 0.01});
+  // Fixed, from the person's front-left, above: the robot, the cup and the face (as Feeding).
+  view.camera.set = true;
+  view.camera.eye = Eigen::Vector3d(1.6, -1.7, 1.5);
+  view.camera.target = Eigen::Vector3d(-0.1, -0.35, 0.9);
+  return view;
+}
+
 MultiBodyInstance& DrinkingTask::robot() {
   if (!scene_) throw std::logic_error("DrinkingTask: reset() first");
   return *scene_->robot;

@@ -201,6 +201,15 @@ TEST(Renderer, FeedingSceneShowsRobotAndPersonWhereTheyProject) {
   expect_scene_where_it_projects("feeding", 7, {"robot", "human"}, "");
 }
 
+TEST(Renderer, DrinkingSceneShowsRobotPersonAndMouthWhereTheyProject) {
+  expect_scene_where_it_projects("drinking", 5, {"robot", "human"}, "mouth");
+}
+
+// Its targets (stomach, waist) lie inside the torso, hidden.
+TEST(Renderer, ArmManipulationSceneShowsRobotAndPersonWhereTheyProject) {
+  expect_scene_where_it_projects("arm_manipulation", 5, {"robot", "human"}, "");
+}
+
 TEST(Renderer, BedBathingSceneShowsRobotPersonAndTargetsWhereTheyProject) {
   expect_scene_where_it_projects("bed_bathing", 3, {"robot", "human"}, "target");
 }

@@ -69,6 +69,8 @@ class DrinkingTask final : public Task {
   int action_size() const override { return 7; }
   void reset(std::uint64_t seed, Eigen::VectorXd& observation) override;
   double step(const Eigen::VectorXd& action, Eigen::VectorXd& observation, StepInfo& info) override;
+  /// The world with its entities named, the mouth marker (valid after reset()).
+  SceneView scene_view() const override;
 
   /// Read access for tests and the scripted controller (valid after reset()).
   const DrinkingAssets& assets() const { return *assets_; }
