@@ -1,5 +1,7 @@
 #include "assistive_sim/bullet_world.hpp"
 
+#include <BulletCollision/CollisionDispatch/btSphereBoxCollisionAlgorithm.h>
+
 #include <stdexcept>
 #include <string>
 
@@ -15,6 +17,50 @@ btDefaultCollisionConstructionInfo collision_construction_info() {
   info.m_defaultMaxCollisionAlgorithmPoolSize = 256;
   return info;
 }
+
+// Bullet's default configuration collides spheres with boxes by GJK, which misjudged the distance
+// of a 5 mm food sphere to the spoon's 40 mm floor box: 0.5 mm above the middle of the face read
+// 6.3 mm along a normal 19 deg off it, so food sank into the floor and some fell through it.
+// Free spheres (the particles) therefore collide with boxes by Bullet's exact sphere-box
+// algorithm (closest point on the box); the colliders of articulated bodies keep the default.
+class ParticleBoxDispatcher final : public btCollisionDispatcher {
+ public:
+  explicit ParticleBoxDispatcher(btCollisionConfiguration* configuration)
+      : btCollisionDispatcher(configuration) {
+    box_sphere_.m_swapped = true;
+  }
+
+  btCollisionAlgorithm* findAlgorithm(const btCollisionObjectWrapper* body0,
+                                      const btCollisionObjectWrapper* body1,
+                                      btPersistentManifold* manifold,
+                                      ebtDispatcherQueryType query) override {
+    if (query == BT_CONTACT_POINT_ALGORITHMS) {
+      btCollisionAlgorithmCreateFunc* exact = nullptr;
+      if (is_free_sphere(*body0) &&
+          body1->getCollisionShape()->getShapeType() == BOX_SHAPE_PROXYTYPE) {
+        exact = &sphere_box_;
+      } else if (is_free_sphere(*body1) &&
+                 body0->getCollisionShape()->getShapeType() == BOX_SHAPE_PROXYTYPE) {
+        exact = &box_sphere_;
+      }
+      if (exact) {
+        btCollisionAlgorithmConstructionInfo info;
+        info.m_dispatcher1 = this;
+        info.m_manifold = manifold;
+        return exact->CreateCollisionAlgorithm(info, body0, body1);
+      }
+    }
+    return btCollisionDispatcher::findAlgorithm(body0, body1, manifold, query);
+  }
+
+ private:
+  static bool is_free_sphere(const btCollisionObjectWrapper& body) {
+    return body.getCollisionShape()->getShapeType() == SPHERE_SHAPE_PROXYTYPE &&
+           btRigidBody::upcast(body.getCollisionObject()) != nullptr;
+  }
+
+  btSphereBoxCollisionAlgorithm::CreateFunc sphere_box_, box_sphere_;
+};
 
 }  // namespace
 
@@ -36,7 +82,7 @@ World::World(const WorldConfig& config)
     : config_(config),
       collision_config_(
           std::make_unique<btDefaultCollisionConfiguration>(collision_construction_info())),
-      dispatcher_(std::make_unique<btCollisionDispatcher>(collision_config_.get())),
+      dispatcher_(std::make_unique<ParticleBoxDispatcher>(collision_config_.get())),
       // Not btDbvtBroadphase: its incremental tree optimisation orders nodes by their addresses,
       // so the order of pairs, manifolds and solver rows (and the bits of the result) depended
       // on where malloc placed the nodes, which differs between threads. The all-pairs test is

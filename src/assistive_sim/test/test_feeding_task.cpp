@@ -94,6 +94,23 @@ TEST_F(FeedingTaskTest, TiltingTheSpoonOverSpillsTheFood) {
   EXPECT_EQ(info.food_in_mouth, 0);
 }
 
+TEST_F(FeedingTaskTest, WithZeroActionsNoFoodSpillsInTwoHundredStepsOnTenSeeds) {
+  EnvConfig config;
+  config.terminate_on_success = false;
+  Env env(std::make_unique<FeedingTask>(assets_), config);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(env.action_size());
+  // Seeds 1001 and 1010 spilled while sphere-box contacts went through GJK.
+  for (std::uint64_t seed = 1001; seed < 1011; ++seed) {
+    env.reset(seed);
+    StepResult result;
+    do {
+      env.step(zero, result);
+    } while (!result.truncated);
+    EXPECT_EQ(result.info.food_spilled, 0) << "seed " << seed;
+    EXPECT_EQ(result.info.food_in_mouth, 0) << "seed " << seed;
+  }
+}
+
 TEST_F(FeedingTaskTest, SameSeedAndActionsGiveBitwiseIdenticalEpisodes) {
   const TaskFactory factory = [] { return std::make_unique<FeedingTask>(assets_); };
   VectorEnv envs(factory, 3, 1);

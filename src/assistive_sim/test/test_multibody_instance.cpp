@@ -3,6 +3,8 @@
 #include <random>
 
 #include "assistive_sim/multibody_instance.hpp"
+#include "assistive_sim/props.hpp"
+#include "assistive_sim/static_body.hpp"
 #include "sample_urdf.hpp"
 
 namespace assistive_sim {
@@ -116,6 +118,35 @@ TEST(MultiBodyInstance, OnlyBodiesWithAGravityOverrideFall) {
   // Semi-implicit Euler: z_n = -g dt^2 n (n + 1) / 2.
   EXPECT_NEAR(falling.joint_position(0), -9.81 * 0.02 * 0.02 * steps * (steps + 1) / 2, 1e-3);
   EXPECT_NEAR(weightless.joint_position(0), 0.0, 1e-9);
+}
+
+TEST(MultiBodyInstance, FoodRestsOnTheSpoonFloorInsteadOfSinkingIntoIt) {
+  // Feeding's spoon (a compound: floor box, eight wall panels, handle) in its bowl frame, placed
+  // where the Feeding start pose holds it, and one food sphere dropped 0.5 mm onto the floor's
+  // middle. Bullet's default (GJK) sphere-box contacts let it sink to 0.7-1.8 mm above the face
+  // (centre), i.e. more than 3 mm into the floor; at rest it must stay within 1 mm of r = 5 mm.
+  LinkDescription spoon = props::spoon();
+  for (Shape& shape : spoon.collision)
+    shape.origin = props::spoon_bowl_frame().inverse() * shape.origin;
+  const BodyDescription spoon_body = props::single_link_body("spoon", spoon);
+  const BodyDescription food_body = props::single_link_body("food", props::particle(0.005, 0.001));
+  World world{WorldConfig{}};
+  const BulletShapes spoon_shapes(spoon_body, false);
+  const BulletShapes food_shapes(food_body, true);
+  ASSERT_EQ(spoon_shapes.link(0)->getShapeType(), COMPOUND_SHAPE_PROXYTYPE);
+  Eigen::Isometry3d floor_centre = Eigen::Isometry3d::Identity();
+  floor_centre.translation() = Eigen::Vector3d(-0.151, -0.553, 1.1655);
+  StaticBody floor(world, spoon_body, spoon_shapes, 0);
+  floor.set_link_poses({floor_centre});
+  Eigen::Isometry3d start = floor_centre;
+  start.translation() += Eigen::Vector3d(-0.00495, 0.00002, 0.0055);
+  RigidBodyInstance food(world, food_body.links[0], food_shapes.link(0), start,
+                         Eigen::Vector3d(0, 0, -9.81), 1);
+  for (int i = 0; i < 25; ++i) world.step();
+  const Eigen::Vector3d rest = food.position() - floor_centre.translation();
+  EXPECT_NEAR(rest.z(), 0.005, 1e-3);
+  EXPECT_NEAR(rest.x(), -0.00495, 1e-4);
+  EXPECT_NEAR(rest.y(), 0.00002, 1e-4);
 }
 
 }  // namespace
