@@ -84,11 +84,14 @@ if(BUILD_TESTING)
     test/test_image.cpp
     test/test_mcnemar_test.cpp
     test/test_parallel_for.cpp
+    test/test_render_app.cpp
     test/test_renderer.cpp
     test/test_report.cpp
     test/test_svg_plot.cpp
     test/test_wilson_interval.cpp
   )
   target_link_libraries(test_eval PRIVATE eval nlohmann_json::nlohmann_json GTest::gtest_main GTest::gmock)
+  target_compile_definitions(test_eval PRIVATE EVAL_RENDER_APP="$<TARGET_FILE:eval_render>")
+  add_dependencies(test_eval eval_render)
   gtest_discover_tests(test_eval DISCOVERY_TIMEOUT 60)
 endif()
