@@ -40,6 +40,7 @@ add_library(assistive_sim
   src/feeding_task.cpp
   src/human_preferences.cpp
   src/human_rig.cpp
+  src/impairment.cpp
   src/multibody_instance.cpp
   src/particle_set.cpp
   src/props.cpp
@@ -101,6 +102,7 @@ if(BUILD_TESTING)
     test/test_drinking_task.cpp
     test/test_env.cpp
     test/test_feeding_task.cpp
+    test/test_impairment.cpp
     test/test_multibody_instance.cpp
     test/test_scene_view.cpp
     test/test_vector_env.cpp

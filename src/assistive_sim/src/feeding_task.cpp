@@ -1,6 +1,7 @@
 #include "assistive_sim/feeding_task.hpp"
 
 #include <cmath>
+#include <human_model/joint_index.hpp>
 #include <human_model/pose.hpp>
 #include <stdexcept>
 
@@ -141,13 +142,17 @@ void FeedingTask::build_scene(std::mt19937_64& rng) {
   const RobotRig& rig = assets_->robot;
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
 
-  // The person: sex 50/50, seated pose with the head drawn in U(+-30 deg).
+  // The person: sex 50/50, the impairment, seated pose with the head drawn in U(+-30 deg).
   sex_ = HumanRigs::draw(rng);
   const HumanRig& human = assets_->humans.rigs[sex_];
   HumanColliders& human_colliders = *human_colliders_[sex_];
-  const human_model::Configuration pose =
-      human_model::seated_wheelchair_pose(human.body, human.limits, rng);
-  human.link_poses(pose, human_poses_);
+  impairment_ = draw_episode_impairment(
+      human, c.impairments,
+      std::vector<int>(human_model::kHeadJoints.begin(), human_model::kHeadJoints.end()), rng);
+  human_pose_ = human_model::seated_wheelchair_pose(human.body, impairment_.limits, rng);
+  tremor_ = TremorMotion(impairment_, human_pose_, c.gains.arm_kp, 1);
+  iteration_ = 0;
+  human.link_poses(human_pose_, human_poses_);
   human_colliders.fcl.set_link_poses(human_poses_);
   head_ = human_poses_[human.link_of[human_model::link::kHead]];
   mouth_ = human.landmark(human_model::Landmark::kMouth, human_poses_);
@@ -249,7 +254,17 @@ double FeedingTask::step(const Eigen::VectorXd& action, Eigen::VectorXd& observa
 
   const RobotRig& rig = assets_->robot;
   apply_arm_action(rig, robot, action, c.gains, arm_target_);
-  for (int s = 0; s < c.gains.frame_skip; ++s) simulate_step();
+  tremor_.set_targets(++iteration_);
+  const HumanRig& human = assets_->humans.rigs[sex_];
+  for (int s = 0; s < c.gains.frame_skip; ++s) {
+    move_trembling_person(tremor_, human, human_pose_, human_poses_, *scene_->human);
+    simulate_step();
+  }
+  if (tremor_.active()) {  // env.py update_targets: the mouth follows the head
+    human_colliders_[sex_]->fcl.set_link_poses(human_poses_);
+    head_ = human_poses_[human.link_of[human_model::link::kHead]];
+    mouth_ = human.landmark(human_model::Landmark::kMouth, human_poses_);
+  }
 
   const double robot_force = world.normal_force_between(kRobot, kHuman);
   spoon_force_ = world.normal_force_between(kTool, kHuman);

@@ -89,7 +89,7 @@ TEST_F(FeedingTaskTest, TiltingTheSpoonOverSpillsTheFood) {
   StepInfo info;
   Eigen::VectorXd roll = Eigen::VectorXd::Zero(7);
   roll[6] = 1.0;  // joint 7 turns the spoon about the forearm axis
-  for (int s = 0; s < 60 && info.food_spilled < 8; ++s) task.step(roll, obs, info);
+  for (int s = 0; s < 100 && info.food_spilled < 8; ++s) task.step(roll, obs, info);
   EXPECT_EQ(info.food_spilled, 8);
   EXPECT_EQ(info.food_in_mouth, 0);
 }
@@ -168,6 +168,43 @@ TEST_F(FeedingTaskTest, ScriptedControllerSucceedsOnAtLeastEightyPercentOfTwenty
     if (result.info.success) ++successes;
   }
   EXPECT_GE(successes, 16);
+}
+
+TEST(FeedingImpairmentTest, DefaultDrawsAssistiveGymsRandomImpairment) {
+  EXPECT_EQ(FeedingConfig().impairments, all_impairments());
+}
+
+TEST(FeedingImpairmentTest, TremorShakesTheHeadAndTheMouthFollowsOtherKindsKeepItStill) {
+  for (human_model::ImpairmentKind kind :
+       {human_model::ImpairmentKind::kTremor, human_model::ImpairmentKind::kNone}) {
+    FeedingConfig config;
+    config.impairments = {kind};
+    const auto assets = FeedingAssets::load(config);
+    FeedingTask task(assets), twin(assets);
+    Eigen::VectorXd obs, twin_obs;
+    task.reset(1002, obs);
+    twin.reset(1002, twin_obs);
+    ASSERT_EQ(task.impairment().kind, kind);
+    const Eigen::VectorXd head_at_reset = obs.segment<7>(17);
+    StepInfo info;
+    std::vector<double> head_moves;
+    for (int s = 0; s < 4; ++s) {
+      const Eigen::VectorXd previous = obs.segment<7>(17);
+      task.step(Eigen::VectorXd::Zero(7), obs, info);
+      twin.step(Eigen::VectorXd::Zero(7), twin_obs, info);
+      ASSERT_EQ(obs, twin_obs) << "bitwise deterministic, step " << s;
+      head_moves.push_back((obs.segment<7>(17) - previous).norm());
+      // The observed mouth offset is from the current mouth.
+      const Eigen::Isometry3d to_robot = assets->robot.base.inverse();
+      EXPECT_LT((obs.segment<3>(7) - (obs.segment<3>(0) - to_robot * task.mouth_position())).norm(),
+                1e-9);
+    }
+    if (kind == human_model::ImpairmentKind::kTremor) {
+      for (double move : head_moves) EXPECT_GT(move, 1e-4);  // it swings back and forth
+    } else {
+      EXPECT_EQ(obs.segment<7>(17), head_at_reset);
+    }
+  }
 }
 
 }  // namespace

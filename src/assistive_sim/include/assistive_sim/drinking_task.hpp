@@ -8,6 +8,7 @@
 #include "assistive_sim/bullet_shapes.hpp"
 #include "assistive_sim/human_preferences.hpp"
 #include "assistive_sim/human_rig.hpp"
+#include "assistive_sim/impairment.hpp"
 #include "assistive_sim/particle_set.hpp"
 #include "assistive_sim/robot_rig.hpp"
 #include "assistive_sim/static_body.hpp"
@@ -43,6 +44,8 @@ struct DrinkingConfig {
   double drinking_reward_weight = 1.0;
   double task_success_threshold = 0.75;
   HumanPreferenceWeights preferences;  // config.ini [human_preferences]
+  /// human_impairment 'random' (§3.4); the tremor drives the head joints 20-23 with the arm's kp.
+  std::vector<human_model::ImpairmentKind> impairments = all_impairments();
 
   int water_count() const { return water_per_axis * water_per_axis * water_per_axis; }
   int success_count() const;  // ceil(threshold * water_count()), 48 of 64
@@ -75,6 +78,7 @@ class DrinkingTask final : public Task {
   /// Read access for tests and the scripted controller (valid after reset()).
   const DrinkingAssets& assets() const { return *assets_; }
   Eigen::Vector3d mouth_position() const { return mouth_; }
+  const human_model::Impairment& impairment() const { return impairment_.impairment; }
   Eigen::Isometry3d cup_pose() const;  // the tool base frame, world
   Eigen::Vector3d cup_top_centre() const;
   Eigen::Vector3d cup_bottom_centre() const;
@@ -104,6 +108,10 @@ class DrinkingTask final : public Task {
   std::unique_ptr<Scene> scene_;
 
   int sex_ = 0;
+  EpisodeImpairment impairment_;
+  TremorMotion tremor_;
+  human_model::Configuration human_pose_;
+  long iteration_ = 0;  // control steps since reset
   std::vector<Eigen::Isometry3d> human_poses_;
   Eigen::Vector3d mouth_ = Eigen::Vector3d::Zero();
   Eigen::Isometry3d head_ = Eigen::Isometry3d::Identity();

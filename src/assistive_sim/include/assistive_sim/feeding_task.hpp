@@ -8,6 +8,7 @@
 #include "assistive_sim/bullet_shapes.hpp"
 #include "assistive_sim/human_preferences.hpp"
 #include "assistive_sim/human_rig.hpp"
+#include "assistive_sim/impairment.hpp"
 #include "assistive_sim/particle_set.hpp"
 #include "assistive_sim/robot_rig.hpp"
 #include "assistive_sim/static_body.hpp"
@@ -42,6 +43,8 @@ struct FeedingConfig {
   double food_reward_weight = 1.0;
   double task_success_threshold = 0.75;
   HumanPreferenceWeights preferences;  // config.ini [human_preferences]
+  /// human_impairment 'random' (§3.4); the tremor drives the head joints 20-23 with the arm's kp.
+  std::vector<human_model::ImpairmentKind> impairments = all_impairments();
 
   int food_count() const { return food_per_axis * food_per_axis * food_per_axis; }
   int success_count() const;  // ceil(threshold * food_count()), 6 of 8
@@ -75,6 +78,7 @@ class FeedingTask final : public Task {
   /// Read access for tests and the scripted controller (valid after reset()).
   const FeedingAssets& assets() const { return *assets_; }
   Eigen::Vector3d mouth_position() const { return mouth_; }
+  const human_model::Impairment& impairment() const { return impairment_.impairment; }
   Eigen::Isometry3d spoon_pose() const;
   std::vector<Eigen::Vector3d> food_positions() const;
   bool start_pose_collision_free() const { return start_pose_collision_free_; }
@@ -101,6 +105,10 @@ class FeedingTask final : public Task {
 
   // Episode state, written by reset() and step().
   int sex_ = 0;                                 // index into assets_->humans
+  EpisodeImpairment impairment_;
+  TremorMotion tremor_;
+  human_model::Configuration human_pose_;
+  long iteration_ = 0;                          // control steps since reset
   std::vector<Eigen::Isometry3d> human_poses_;  // (human links) world
   Eigen::Vector3d mouth_ = Eigen::Vector3d::Zero();
   Eigen::Isometry3d head_ = Eigen::Isometry3d::Identity();
