@@ -159,20 +159,22 @@ TEST(PipelineEndToEnd, ResumingAfterInterruptionsGivesTheUninterruptedResults) {
   distill_pipeline::run_pipeline(request);
   EXPECT_THAT(log.str(), testing::HasSubstr("[filter] finished earlier; skipped"));
 
-  // PPO resumed from its update checkpoint exactly: same policy, same data, same PPO episodes.
+  // PPO resumed from its update checkpoint and the diffusion policy from its epoch checkpoint
+  // (weights, EMA, optimiser moments and dropout generators), both exactly: same data, same
+  // diffusion checkpoint and loss log, same episodes for every policy.
   EXPECT_EQ(dataset_contents(resumed / files::kSuccesses),
             dataset_contents(reference / files::kSuccesses));
+  EXPECT_EQ(read(resumed / files::kDdpmCheckpoint), read(reference / files::kDdpmCheckpoint));
+  EXPECT_EQ(read(resumed / files::kDdpmLoss), read(reference / files::kDdpmLoss));
   const std::string resumed_csv = read(resumed / files::kEpisodes);
   const std::string reference_csv = read(reference / files::kEpisodes);
   for (const char* policy : {distill_pipeline::policy_names::kPpoStochastic,
-                             distill_pipeline::policy_names::kPpoDeterministic}) {
-    EXPECT_EQ(rows_of(resumed_csv, policy), rows_of(reference_csv, policy)) << policy;
+                             distill_pipeline::policy_names::kPpoDeterministic,
+                             distill_pipeline::policy_names::kDiffusion}) {
+    const std::string rows = rows_of(resumed_csv, policy);
+    EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), request.config.eval.episodes) << policy;
+    EXPECT_EQ(rows, rows_of(reference_csv, policy)) << policy;
   }
-  // The diffusion policy resumed from its epoch checkpoint and was evaluated on every seed.
-  // ddpm_policy::train's resume is not yet bit-exact (reported to its owner), so its episodes are
-  // compared by count here, not by value.
-  const std::string diffusion = rows_of(resumed_csv, distill_pipeline::policy_names::kDiffusion);
-  EXPECT_EQ(std::count(diffusion.begin(), diffusion.end(), '\n'), request.config.eval.episodes);
   std::filesystem::remove_all(reference);
   std::filesystem::remove_all(resumed);
 }
