@@ -46,6 +46,28 @@ void add_octagon_walls(double apothem, double height, double thickness, double l
   }
 }
 
+/// Four wall panels around a rectangle of inner half-sizes `half` (x, y) at the floor (z = 0 of
+/// `frame`), leaning outward by `lean` rad from the vertical, `height` high. Each panel runs past
+/// the corners to its neighbours' outer faces, so the corners are closed.
+void add_rectangular_walls(const Eigen::Vector2d& half, double height, double thickness,
+                           double lean, const Eigen::Isometry3d& frame,
+                           std::vector<Shape>& shapes) {
+  const double overhang = height * std::tan(lean);
+  const double length = height / std::cos(lean);
+  const Eigen::Matrix3d tilt = Eigen::AngleAxisd(lean, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  for (int k = 0; k < 4; ++k) {  // outward normals +x, +y, -x, -y
+    const int axis = k % 2;
+    const Eigen::Matrix3d around =
+        Eigen::AngleAxisd(k * M_PI / 2.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const double side = 2.0 * (half[1 - axis] + overhang + thickness);
+    const Eigen::Vector3d inner_middle(half[axis] + 0.5 * overhang, 0, 0.5 * height);
+    const Eigen::Vector3d centre =
+        inner_middle + 0.5 * thickness * (tilt * Eigen::Vector3d::UnitX());
+    shapes.push_back(Shape::box(Eigen::Vector3d(thickness, side, length),
+                                frame * at(around * centre, around * tilt)));
+  }
+}
+
 LinkDescription static_link(const std::string& name) {
   LinkDescription link;
   link.name = name;
@@ -115,13 +137,15 @@ LinkDescription spoon() {
   link.name = "spoon";
   link.mass = 1.0;  // Assistive Gym feeding.py tool mass
   const Eigen::Isometry3d bowl_centre = spoon_bowl_frame();
-  // Thick floor and walls: a 5 mm sphere falls up to ~12 mm per 0.02 s step and must not tunnel.
-  // Walls lean outward by 30 deg, so food that rolls aside runs back to the middle.
-  const double apothem = 0.014, wall = 0.006, height = 0.02, floor = 0.015;
-  link.collision.push_back(
-      Shape::box(Eigen::Vector3d(2 * (apothem + wall), 2 * (apothem + wall), floor),
-                 bowl_centre * at(0, 0, -0.5 * floor)));
-  add_octagon_walls(apothem, height, wall, M_PI / 6, bowl_centre, link.collision);
+  // Assistive Gym's spoon (spoon_vhacd.obj at scale 0.08) has a bowl about 33 mm wide, 59 mm long
+  // and 11-12 mm deep: a rectangular floor and four walls leaning out 30 deg approximate it
+  // (36 x 54 mm at the rim). The floor plate is thick so that falling food cannot tunnel.
+  const Eigen::Vector2d half_floor(0.011, 0.020);
+  const double wall = 0.006, height = 0.012, floor = 0.015;
+  link.collision.push_back(Shape::box(
+      Eigen::Vector3d(2 * (half_floor.x() + wall), 2 * (half_floor.y() + wall), floor),
+      bowl_centre * at(0, 0, -0.5 * floor)));
+  add_rectangular_walls(half_floor, height, wall, M_PI / 6, bowl_centre, link.collision);
   // Handle: from the back wall toward the gripper (world -y at the start pose).
   link.collision.push_back(
       Shape::box(Eigen::Vector3d(0.012, 0.08, 0.004), bowl_centre * at(0, -0.068, 0.004)));

@@ -136,6 +136,7 @@ void solve_start_pose(const RobotRig& rig, jaco_model::Data& data, const StartPo
   ik_request.position_tolerance = request.position_tolerance;
   ik_request.orientation_tolerance = request.orientation_tolerance;
   ik_request.max_attempts = request.max_attempts;
+  ik_request.first_attempt_from_seed = !request.random_first_attempt;
   ik_request.seed = request.seed;
   if (request.accept) {
     ik_request.accept = [&rig, &request, &result](const Eigen::VectorXd& q) {

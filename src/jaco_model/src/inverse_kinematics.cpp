@@ -167,8 +167,9 @@ bool solve_ik(const Model& model, Data& data, const IkRequest& request, IkResult
   Eigen::VectorXd q = request.q_seed;
   double best_cost = std::numeric_limits<double>::infinity();
   for (int attempt_index = 0; attempt_index < request.max_attempts; ++attempt_index) {
-    ChainVector angles = attempt_index == 0 ? solver.clamp(solver.chain().gather(request.q_seed))
-                                            : solver.random_angles(generator);
+    ChainVector angles = attempt_index == 0 && request.first_attempt_from_seed
+                             ? solver.clamp(solver.chain().gather(request.q_seed))
+                             : solver.random_angles(generator);
     ++result.attempts;
     const Attempt attempt = solver.descend(angles, result.iterations);
     for (int i = 0; i < solver.chain().dof(); ++i) q[solver.chain().q_index(i)] = angles[i];

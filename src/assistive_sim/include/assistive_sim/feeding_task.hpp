@@ -26,7 +26,7 @@ struct FeedingConfig {
   int food_per_axis = 2;               // 2 x 2 x 2 = 8 spheres
   double food_radius = 0.005;          // m
   double food_mass = 0.001;            // kg
-  double food_rolling_friction = 0.1;  // rolling and spinning; 0 in Assistive Gym (README)
+  double food_rolling_friction = 0.0;  // rolling and spinning, as Assistive Gym
   int food_settle_steps = 25;          // stepSimulation calls before the first observation
   double mouth_radius = 0.03;          // m, food centre within this of the mouth is eaten
   double spill_distance = 0.1;         // m, food farther than this from the spoon spilled

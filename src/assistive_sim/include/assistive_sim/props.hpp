@@ -22,8 +22,9 @@ BodyDescription bowl();
 /// The floor: a 30 x 30 x 10 m box with its top at z = 0 (plane.urdf's collision box).
 BodyDescription ground();
 
-/// The spoon, 1 kg: an octagonal bowl (floor apothem 0.014 m; walls 0.02 m high, 6 mm thick,
-/// leaning out 30 deg) on a 15 mm floor plate (thick so falling food cannot tunnel), and a
+/// The spoon, 1 kg: a shallow bowl shaped as Assistive Gym's spoon mesh (a rectangular floor
+/// 22 x 40 mm, walls 12 mm high, 6 mm thick, leaning out 30 deg: 36 x 54 mm at the rim) on a
+/// 15 mm floor plate (thick so falling food cannot tunnel), and a
 /// handle toward the gripper. Frame = the tool base frame welded to the
 /// end effector; with the Feeding mount (tool offset RPY (-0.1, -pi/2, 0) on EE RPY
 /// (pi/2, 0, pi/2)) the bowl opens straight up in the world and its floor top is at the frame

@@ -54,14 +54,18 @@ struct RobotRig {
   void kinematics_to_robot(const Eigen::VectorXd& kinematics_q, Eigen::VectorXd& robot_q) const;
 };
 
-/// The start-pose IK of a reset (env.py ik_random_restarts): random restarts from the nominal
-/// pose until the EE reaches `target` within the tolerances and `accept` agrees.
+/// The start-pose IK of a reset (env.py ik_random_restarts): random restarts until the EE reaches
+/// `target` within the tolerances and `accept` agrees.
 struct StartPoseRequest {
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();    // robot base, world
   Eigen::Isometry3d target = Eigen::Isometry3d::Identity();  // EE target, world
   double position_tolerance = 0.01;                          // m (ik_random_restarts)
   double orientation_tolerance = 0.02;                       // rad
   int max_attempts = 100;                                    // random restarts
+  // true: every attempt starts at random joint angles, so the arm's redundancy (elbow, wrist
+  // turns) varies between episodes as with ik_random_restarts' random rest poses; false: the
+  // first attempt starts at the nominal pose (nearly the same arm configuration every episode).
+  bool random_first_attempt = false;
   std::uint64_t seed = 0;
   /// Accepts a candidate (body joint vector, fingers not yet opened); null accepts all.
   std::function<bool(const Eigen::VectorXd& robot_q)> accept;

@@ -21,6 +21,8 @@ struct IkRequest {
   double orientation_tolerance = 1e-3;  // rad, angle of the rotation error
   int max_iterations = 100;             // Levenberg-Marquardt steps per attempt
   int max_attempts = 100;               // the seed, then uniform random restarts within limits
+  bool first_attempt_from_seed = true;  // false: every attempt starts at random angles (q_seed
+                                        // still fills the joints that do not move the frame)
   std::uint64_t seed = 1001;            // restart generator seed; Assistive Gym's default seed
   // Optional extra acceptance test of a converged q (e.g. collision-free in the simulator); a
   // rejected solution counts as a failed attempt.
