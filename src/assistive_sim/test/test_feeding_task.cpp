@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <vector>
+
 #include "assistive_sim/env.hpp"
 #include "assistive_sim/feeding_task.hpp"
 #include "assistive_sim/scripted_feeding_controller.hpp"
@@ -40,6 +43,27 @@ TEST_F(FeedingTaskTest, ObservationFollowsTheReferenceLayoutInTheRobotFrame) {
   // The spoon starts about 0.55 m from the mouth, below and in front of the face.
   EXPECT_GT(obs.segment<3>(7).norm(), 0.3);
   EXPECT_LT(obs.segment<3>(7).norm(), 0.8);
+}
+
+TEST_F(FeedingTaskTest, StartPosesHoldTheSpoonAtTheTargetWithArmConfigurationsThatVary) {
+  std::vector<Eigen::VectorXd> arms;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    FeedingTask task(assets_);
+    Eigen::VectorXd obs;
+    task.reset(seed, obs);
+    EXPECT_TRUE(task.start_pose_collision_free()) << "seed " << seed;
+    arms.push_back(obs.segment<7>(10));
+  }
+  // ik_random_restarts' random rest poses: the redundant arm is not in one configuration.
+  int distinct_pairs = 0;
+  for (std::size_t a = 0; a < arms.size(); ++a) {
+    for (std::size_t b = a + 1; b < arms.size(); ++b) {
+      Eigen::VectorXd difference(7);
+      for (int j = 0; j < 7; ++j) difference[j] = std::remainder(arms[a][j] - arms[b][j], 2 * M_PI);
+      distinct_pairs += difference.norm() > 0.3;
+    }
+  }
+  EXPECT_GE(distinct_pairs, 20);  // of 28
 }
 
 TEST_F(FeedingTaskTest, RewardIsTheSumOfItsTermsAndMatchesHandComputedTerms) {

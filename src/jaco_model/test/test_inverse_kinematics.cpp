@@ -92,6 +92,40 @@ TEST(SolveIk, SameRequestGivesTheSameSolution) {
   EXPECT_EQ(first.attempts, second.attempts);
 }
 
+TEST(SolveIk, RandomFirstAttemptsReachTheTargetWithArmConfigurationsThatDifferPerSeed) {
+  const Model& model = jaco();
+  Data data(model);
+  IkRequest request = end_effector_request(model);
+  Eigen::VectorXd goal = Eigen::VectorXd::Zero(model.nq);
+  goal.head<7>() << 1.0, 2.5, 0.5, 2.0, 0.3, 3.5, 0.2;
+  jaco_model::forward_kinematics(model, data, goal);
+  request.target = jaco_model::frame_pose(model, data, request.frame);
+  request.q_seed = goal;  // from the seed, the first attempt would return the goal itself
+  request.first_attempt_from_seed = false;
+  std::vector<Eigen::VectorXd> solutions;
+  for (std::uint64_t seed = 0; seed < 8; ++seed) {
+    request.seed = seed;
+    IkResult result;
+    ASSERT_TRUE(jaco_model::solve_ik(model, data, request, result)) << "seed " << seed;
+    jaco_model::forward_kinematics(model, data, result.q);
+    EXPECT_LT((jaco_model::frame_pose(model, data, request.frame).translation() -
+               request.target.translation())
+                  .norm(),
+              1e-3);
+    EXPECT_TRUE(within_limits(model, result.q));
+    solutions.push_back(result.q);
+  }
+  // The 7-DoF arm's redundancy: distinct seeds land on distinct configurations.
+  int distinct_pairs = 0;
+  for (std::size_t a = 0; a < solutions.size(); ++a) {
+    for (std::size_t b = a + 1; b < solutions.size(); ++b) {
+      distinct_pairs += (solutions[a] - solutions[b]).head<7>().norm() > 0.1;
+    }
+  }
+  EXPECT_GE(distinct_pairs, 20);  // of 28
+  EXPECT_GT((solutions[0] - goal).head<7>().norm(), 1e-3);
+}
+
 TEST(SolveIk, RejectedSolutionsTriggerRestarts) {
   const Model& model = jaco();
   Data data(model);
