@@ -78,7 +78,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   run_command
       ->add_option("--task", options.task, "feeding, drinking, bed_bathing or arm_manipulation")
       ->capture_default_str();
-  run_command->add_option("--preset", options.preset, "quick, paper or tiny")
+  run_command->add_option("--preset", options.preset, "quick, evening, paper or tiny")
       ->capture_default_str();
   run_command->add_option("--config", options.config_file,
                           "a YAML config of your own instead of --task/--preset");

@@ -20,7 +20,7 @@ const std::vector<std::string>& known_tasks() {
 }
 
 const std::vector<std::string>& known_presets() {
-  static const std::vector<std::string> presets = {"quick", "paper", "tiny"};
+  static const std::vector<std::string> presets = {"quick", "evening", "paper", "tiny"};
   return presets;
 }
 

@@ -53,19 +53,21 @@ TEST(PipelineConfig, EveryShippedPresetLoadsAndRoundTripsThroughItsCanonicalYaml
   }
 }
 
-TEST(PipelineConfig, PaperPresetsCarryThePapersBudgets) {
-  const auto load = [](const std::string& task) {
-    return distill_pipeline::load_pipeline_config(
-        distill_pipeline::preset_path(kConfigDir, task, "paper"));
-  };
-  EXPECT_EQ(load("feeding").ppo.total_timesteps, 400000);
-  EXPECT_EQ(load("drinking").ppo.total_timesteps, 1000000);
-  EXPECT_EQ(load("arm_manipulation").ppo.total_timesteps, 1000000);
-  EXPECT_EQ(load("bed_bathing").ppo.total_timesteps, 2000000);
-  for (const std::string& task : distill_pipeline::known_tasks()) {
-    EXPECT_EQ(load(task).collect.target_successes, 1000);
-    EXPECT_GE(load(task).eval.episodes, 200);
-    EXPECT_TRUE(load(task).env.terminate_on_success);
+TEST(PipelineConfig, PaperAndEveningPresetsCarryThePapersBudgets) {
+  for (const std::string preset : {"paper", "evening"}) {
+    const auto load = [&preset](const std::string& task) {
+      return distill_pipeline::load_pipeline_config(
+          distill_pipeline::preset_path(kConfigDir, task, preset));
+    };
+    EXPECT_EQ(load("feeding").ppo.total_timesteps, 400000) << preset;
+    EXPECT_EQ(load("drinking").ppo.total_timesteps, 1000000) << preset;
+    EXPECT_EQ(load("arm_manipulation").ppo.total_timesteps, 1000000) << preset;
+    EXPECT_EQ(load("bed_bathing").ppo.total_timesteps, 2000000) << preset;
+    for (const std::string& task : distill_pipeline::known_tasks()) {
+      EXPECT_EQ(load(task).collect.target_successes, 1000) << preset << " " << task;
+      EXPECT_GE(load(task).eval.episodes, 200) << preset << " " << task;
+      EXPECT_TRUE(load(task).env.terminate_on_success) << preset << " " << task;
+    }
   }
 }
 
@@ -81,7 +83,7 @@ TEST(PipelineConfig, RejectsUnknownTasksAndPresets) {
   EXPECT_THAT([] { distill_pipeline::preset_path(kConfigDir, "cooking", "quick"); },
               fails_with("unknown task 'cooking' (expected one of: feeding, drinking"));
   EXPECT_THAT([] { distill_pipeline::preset_path(kConfigDir, "feeding", "huge"); },
-              fails_with("unknown preset 'huge' (expected one of: quick, paper, tiny)"));
+              fails_with("unknown preset 'huge' (expected one of: quick, evening, paper, tiny)"));
 }
 
 TEST(PipelineConfig, NamesTheFileAndFieldOfEveryBadValue) {

@@ -44,7 +44,7 @@ struct EvalConfig {
 
 struct PipelineConfig {
   std::string task;        // feeding, drinking, bed_bathing, arm_manipulation
-  std::string preset;      // the preset it came from (quick, paper, tiny, or custom)
+  std::string preset;      // the preset it came from (quick, evening, paper, tiny, or custom)
   std::uint64_t seed = 1;  // master seed: PPO, collection and diffusion seeds derive from it
   EnvConfig env;
   ppo::Config ppo;  // ppo.seed = seed, ppo.env = task (set here, not in the file)
