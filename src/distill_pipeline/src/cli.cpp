@@ -30,6 +30,7 @@ struct RunOptions {
   bool overwrite = false;
   std::string stop_after;
   std::string config_dir;
+  std::string reuse;
 };
 
 int run(const RunOptions& options, std::ostream& err) {
@@ -47,6 +48,7 @@ int run(const RunOptions& options, std::ostream& err) {
                                     : std::filesystem::path(options.out);
   request.overwrite = options.overwrite;
   request.stop_after_stage = options.stop_after;
+  request.reuse_from = options.reuse;
   request.log = &err;
   err << "distill_pipeline: " << request.config.task << ", preset " << request.config.preset << " ("
       << config_path.string() << "), seed " << request.config.seed << ", run directory "
@@ -88,6 +90,11 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
                         "replace a run directory that holds a different config");
   run_command->add_option("--stop-after", options.stop_after,
                           "stop once this stage is finished (ppo, collect, filter, ddpm, eval)");
+  run_command
+      ->add_option("--reuse", options.reuse,
+                   "copy the finished stages of another run whose config agrees with this one "
+                   "up to that stage (an ablation of ddpm or eval reuses PPO and the data)")
+      ->check(CLI::ExistingDirectory);
   run_command->add_option("--config-dir", options.config_dir,
                           "directory of the shipped presets (default: the installed ones)");
   std::string report_dir;

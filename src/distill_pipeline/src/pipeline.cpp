@@ -4,6 +4,7 @@
 #include <chrono>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
 
 #include "distill_pipeline/stages.hpp"
 
@@ -15,17 +16,59 @@ struct Stage {
   std::string name;
   std::function<std::vector<std::string>(const StageContext&)> run;
   std::vector<std::string> resume_state;  // checkpoints an interrupted run continues from
+  // The config sections this stage adds to its upstream stages' inputs; empty: not reusable
+  // from another run (the report names the run's preset and is cheap to write).
+  std::vector<std::string> sections;
 };
 
 const std::vector<Stage>& stages() {
   using namespace run_files;
-  static const std::vector<Stage> table = {{"ppo", run_ppo_stage, {kPpoCheckpoint}},
-                                           {"collect", run_collect_stage, {}},
-                                           {"filter", run_filter_stage, {}},
-                                           {"ddpm", run_ddpm_stage, {kDdpmCheckpoint, kDdpmLoss}},
-                                           {"eval", run_eval_stage, {}},
-                                           {"report", run_report_stage, {}}};
+  static const std::vector<Stage> table = {
+      {"ppo", run_ppo_stage, {kPpoCheckpoint}, {"task", "seed", "env", "ppo"}},
+      {"collect", run_collect_stage, {}, {"collect"}},
+      {"filter", run_filter_stage, {}, {"filter"}},
+      {"ddpm", run_ddpm_stage, {kDdpmCheckpoint, kDdpmLoss}, {"ddpm"}},
+      {"eval", run_eval_stage, {}, {"eval"}},
+      {"report", run_report_stage, {}, {}}};
   return table;
+}
+
+bool same_sections(const YAML::Node& a, const YAML::Node& b,
+                   const std::vector<std::string>& sections) {
+  for (const std::string& section : sections) {
+    if (YAML::Dump(a[section]) != YAML::Dump(b[section])) return false;
+  }
+  return true;
+}
+
+// Copies into `run` the finished stages of the run at `source` whose inputs (the config
+// sections of the stage and of every stage before it) are this run's, up to the first that
+// differs or is unfinished there.
+void reuse_stages(const std::filesystem::path& source_root, const PipelineConfig& config,
+                  RunDirectory& run, std::ostream& log) {
+  const RunDirectory source = RunDirectory::open_existing(source_root);
+  const YAML::Node ours = YAML::Load(to_yaml(config));
+  const YAML::Node theirs =
+      YAML::Load(to_yaml(load_pipeline_config(source.path("config.yaml"))));
+  std::vector<std::string> inputs;
+  for (const Stage& stage : stages()) {
+    if (stage.sections.empty()) return;
+    inputs.insert(inputs.end(), stage.sections.begin(), stage.sections.end());
+    if (!same_sections(ours, theirs, inputs) || !source.finished(stage.name)) return;
+    if (run.finished(stage.name)) continue;
+    const auto record = std::find_if(source.stages().begin(), source.stages().end(),
+                                     [&](const StageRecord& r) { return r.name == stage.name; });
+    std::vector<std::string> outputs;
+    for (const auto& [relative, checksum] : record->checksums) {
+      std::filesystem::create_directories(run.path(relative).parent_path());
+      std::filesystem::copy_file(source.path(relative), run.path(relative),
+                                 std::filesystem::copy_options::overwrite_existing);
+      outputs.push_back(relative);
+    }
+    run.invalidate_from(stage.name);
+    run.mark_finished(stage.name, outputs, record->seconds);
+    log << "[" << stage.name << "] reused from " << source_root.string() << std::endl;
+  }
 }
 
 // Discards what it is given (a null log).
@@ -66,6 +109,7 @@ void run_pipeline(const RunRequest& request) {
   std::ostream null_log(&null_buffer);
   std::ostream& log = request.log ? *request.log : null_log;
   RunDirectory run(request.out, to_yaml(request.config), request.overwrite);
+  if (!request.reuse_from.empty()) reuse_stages(request.reuse_from, request.config, run, log);
   const StageContext context{request, request.config, run, log};
   bool upstream_ran = false;  // once a stage runs, every later stage's inputs may have changed
   for (const Stage& stage : stages()) {

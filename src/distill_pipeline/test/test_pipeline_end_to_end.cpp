@@ -179,6 +179,45 @@ TEST(PipelineEndToEnd, ResumingAfterInterruptionsGivesTheUninterruptedResults) {
   std::filesystem::remove_all(resumed);
 }
 
+TEST(PipelineEndToEnd, AnAblationOfTheDdpmSectionReusesPpoAndTheDataOfAnotherRun) {
+  const auto base = scratch("reuse_base");
+  distill_pipeline::run_pipeline(tiny_request(base));
+
+  const auto ablation = scratch("reuse_ablation");
+  distill_pipeline::RunRequest request = tiny_request(ablation);
+  request.config.ddpm.epochs += 1;
+  request.reuse_from = base;
+  std::ostringstream log;
+  request.log = &log;
+  distill_pipeline::run_pipeline(request);
+  for (const char* stage : {"ppo", "collect", "filter"}) {
+    EXPECT_THAT(log.str(), testing::HasSubstr("[" + std::string(stage) + "] reused from"));
+  }
+  EXPECT_THAT(log.str(), testing::HasSubstr("[ddpm] starting"));
+  EXPECT_EQ(read(ablation / files::kPpoPolicy), read(base / files::kPpoPolicy));
+  EXPECT_EQ(read(ablation / files::kSuccesses), read(base / files::kSuccesses));
+  EXPECT_NE(read(ablation / files::kDdpmLoss), read(base / files::kDdpmLoss));
+  EXPECT_TRUE(std::filesystem::exists(ablation / files::kEpisodes));
+  // Rerunning the ablation finds every stage finished in its own directory.
+  std::ostringstream again;
+  request.log = &again;
+  distill_pipeline::run_pipeline(request);
+  EXPECT_THAT(again.str(), testing::Not(testing::HasSubstr("starting")));
+
+  // Another seed changes PPO's inputs: nothing is reused.
+  const auto reseeded = scratch("reuse_reseeded");
+  distill_pipeline::RunRequest other = tiny_request(reseeded);
+  distill_pipeline::set_seed(other.config, other.config.seed + 1);
+  other.reuse_from = base;
+  other.stop_after_stage = "ppo";
+  std::ostringstream other_log;
+  other.log = &other_log;
+  distill_pipeline::run_pipeline(other);
+  EXPECT_THAT(other_log.str(), testing::Not(testing::HasSubstr("reused")));
+  EXPECT_THAT(other_log.str(), testing::HasSubstr("[ppo] starting"));
+  for (const auto& dir : {base, ablation, reseeded}) std::filesystem::remove_all(dir);
+}
+
 TEST(PipelineEndToEnd, AnUnreadableCheckpointIsReportedByNameWithStatusTwo) {
   const auto out = scratch("corrupt");
   distill_pipeline::RunRequest request = tiny_request(out);

@@ -23,6 +23,10 @@ struct RunRequest {
   bool overwrite = false;        // replace a run directory that holds a different config
   std::ostream* log = nullptr;   // progress lines; null is silent
   std::string stop_after_stage;  // return once this stage is finished ("" runs every stage)
+  // Another run directory: its finished stages whose inputs equal this run's (the config sections
+  // of the stage and of the stages before it) are copied instead of run, so that an ablation of
+  // the ddpm or eval section reuses the PPO policy and the data. Empty: run everything here.
+  std::filesystem::path reuse_from;
   // Test hooks that simulate a kill right after a checkpoint (-1: off); run_pipeline then
   // throws Interrupted.
   std::int64_t interrupt_ppo_after_update = -1;
