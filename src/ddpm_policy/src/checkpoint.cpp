@@ -140,9 +140,15 @@ TrainingState load_checkpoint(const std::string& path) {
   return state;
 }
 
-std::unique_ptr<RecedingHorizonExecutor> load_policy(const std::string& path) {
+std::unique_ptr<RecedingHorizonExecutor> load_policy(const std::string& path,
+                                                     const std::optional<SamplerSettings>& sampler) {
   TrainingState state = load_checkpoint(path);
-  const Config& config = state.config;
+  Config& config = state.config;
+  if (sampler) {
+    config.sampler = sampler->sampler;
+    config.inference_steps = sampler->inference_steps;
+    config.validate(path + ": sampler settings");
+  }
   auto planner = std::make_shared<DiffusionPlanner>(
       config, state.normalizer, std::make_shared<TransformerNoisePredictor>(state.ema_model));
   return std::make_unique<RecedingHorizonExecutor>(

@@ -19,26 +19,37 @@ struct Stage {
   // The config sections this stage adds to its upstream stages' inputs; empty: not reusable
   // from another run (the report names the run's preset and is cheap to write).
   std::vector<std::string> sections;
+  // Fields of those sections that only later stages read ("section.field").
+  std::vector<std::string> read_later;
 };
 
 const std::vector<Stage>& stages() {
   using namespace run_files;
   static const std::vector<Stage> table = {
-      {"ppo", run_ppo_stage, {kPpoCheckpoint}, {"task", "seed", "env", "ppo"}},
-      {"collect", run_collect_stage, {}, {"collect"}},
-      {"filter", run_filter_stage, {}, {"filter"}},
-      {"ddpm", run_ddpm_stage, {kDdpmCheckpoint, kDdpmLoss}, {"ddpm"}},
-      {"eval", run_eval_stage, {}, {"eval"}},
-      {"report", run_report_stage, {}, {}}};
+      {"ppo", run_ppo_stage, {kPpoCheckpoint}, {"task", "seed", "env", "ppo"}, {}},
+      {"collect", run_collect_stage, {}, {"collect"}, {}},
+      {"filter", run_filter_stage, {}, {"filter"}, {}},
+      {"ddpm",
+       run_ddpm_stage,
+       {kDdpmCheckpoint, kDdpmLoss},
+       {"ddpm"},
+       {"ddpm.sampler", "ddpm.inference_steps"}},  // eval's choice: training does not use them
+      {"eval", run_eval_stage, {}, {"eval"}, {}},
+      {"report", run_report_stage, {}, {}, {}}};
   return table;
 }
 
-bool same_sections(const YAML::Node& a, const YAML::Node& b,
-                   const std::vector<std::string>& sections) {
-  for (const std::string& section : sections) {
-    if (YAML::Dump(a[section]) != YAML::Dump(b[section])) return false;
+// The YAML of `sections` of a canonical config, without the `ignored` "section.field"s.
+std::string inputs_yaml(const YAML::Node& config, const std::vector<std::string>& sections,
+                        const std::vector<std::string>& ignored) {
+  YAML::Node inputs = YAML::Clone(config);
+  for (const std::string& field : ignored) {
+    const std::size_t dot = field.find('.');
+    inputs[field.substr(0, dot)].remove(field.substr(dot + 1));
   }
-  return true;
+  std::string out;
+  for (const std::string& section : sections) out += YAML::Dump(inputs[section]) + "\n";
+  return out;
 }
 
 // Copies into `run` the finished stages of the run at `source` whose inputs (the config
@@ -54,7 +65,11 @@ void reuse_stages(const std::filesystem::path& source_root, const PipelineConfig
   for (const Stage& stage : stages()) {
     if (stage.sections.empty()) return;
     inputs.insert(inputs.end(), stage.sections.begin(), stage.sections.end());
-    if (!same_sections(ours, theirs, inputs) || !source.finished(stage.name)) return;
+    if (inputs_yaml(ours, inputs, stage.read_later) !=
+            inputs_yaml(theirs, inputs, stage.read_later) ||
+        !source.finished(stage.name)) {
+      return;
+    }
     if (run.finished(stage.name)) continue;
     const auto record = std::find_if(source.stages().begin(), source.stages().end(),
                                      [&](const StageRecord& r) { return r.name == stage.name; });

@@ -79,8 +79,12 @@ std::vector<std::string> run_eval_stage(const StageContext& context) {
   const std::vector<eval::NamedPolicy> policies = {
       {policy_names::kPpoStochastic, ppo_policy(ppo::ActionMode::kStochastic)},
       {policy_names::kPpoDeterministic, ppo_policy(ppo::ActionMode::kDeterministic)},
-      {policy_names::kDiffusion, [ddpm_path]() -> std::unique_ptr<eval::Policy> {
-         return std::make_unique<DiffusionEvalPolicy>(ddpm_policy::load_policy(ddpm_path));
+      {policy_names::kDiffusion, [ddpm_path, &config]() -> std::unique_ptr<eval::Policy> {
+         // The config's sampler, which a run reusing another run's ddpm stage may change.
+         const ddpm_policy::SamplerSettings sampler{config.ddpm.sampler,
+                                                    config.ddpm.inference_steps};
+         return std::make_unique<DiffusionEvalPolicy>(
+             ddpm_policy::load_policy(ddpm_path, sampler));
        }}};
 
   eval::EvalRequest request;

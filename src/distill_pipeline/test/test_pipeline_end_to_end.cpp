@@ -204,6 +204,19 @@ TEST(PipelineEndToEnd, AnAblationOfTheDdpmSectionReusesPpoAndTheDataOfAnotherRun
   distill_pipeline::run_pipeline(request);
   EXPECT_THAT(again.str(), testing::Not(testing::HasSubstr("starting")));
 
+  // Another sampler is eval's choice only: the trained diffusion policy is reused too.
+  const auto resampled = scratch("reuse_resampled");
+  distill_pipeline::RunRequest sampled = tiny_request(resampled);
+  sampled.config.ddpm.sampler = ddpm_policy::SamplerKind::kDdpm;  // the tiny preset: DDIM-4
+  sampled.config.ddpm.inference_steps = sampled.config.ddpm.train_timesteps;
+  sampled.reuse_from = base;
+  std::ostringstream sampled_log;
+  sampled.log = &sampled_log;
+  distill_pipeline::run_pipeline(sampled);
+  EXPECT_THAT(sampled_log.str(), testing::HasSubstr("[ddpm] reused from"));
+  EXPECT_THAT(sampled_log.str(), testing::HasSubstr("[eval] starting"));
+  EXPECT_EQ(read(resampled / files::kDdpmCheckpoint), read(base / files::kDdpmCheckpoint));
+
   // Another seed changes PPO's inputs: nothing is reused.
   const auto reseeded = scratch("reuse_reseeded");
   distill_pipeline::RunRequest other = tiny_request(reseeded);
@@ -215,7 +228,7 @@ TEST(PipelineEndToEnd, AnAblationOfTheDdpmSectionReusesPpoAndTheDataOfAnotherRun
   distill_pipeline::run_pipeline(other);
   EXPECT_THAT(other_log.str(), testing::Not(testing::HasSubstr("reused")));
   EXPECT_THAT(other_log.str(), testing::HasSubstr("[ppo] starting"));
-  for (const auto& dir : {base, ablation, reseeded}) std::filesystem::remove_all(dir);
+  for (const auto& dir : {base, ablation, resampled, reseeded}) std::filesystem::remove_all(dir);
 }
 
 TEST(PipelineEndToEnd, AnUnreadableCheckpointIsReportedByNameWithStatusTwo) {

@@ -9,6 +9,7 @@
 // resumed run continues bit-identically, dropout included.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "ddpm_policy/config.hpp"
@@ -42,8 +43,17 @@ void save_checkpoint(const std::string& path, const TrainingState& state);
 /// tensor, missing or malformed EMA or generator state, or an invalid config.
 TrainingState load_checkpoint(const std::string& path);
 
-/// The deployable policy from a checkpoint: the EMA model behind the configured sampler, inside
-/// the receding-horizon executor. Call reset(seed) then act(observation) each control step.
-std::unique_ptr<RecedingHorizonExecutor> load_policy(const std::string& path);
+/// How a deployed policy samples: chosen at deployment, independent of training.
+struct SamplerSettings {
+  SamplerKind sampler = SamplerKind::kDdpm;
+  int inference_steps = 100;  ///< denoising passes per plan
+};
+
+/// The deployable policy from a checkpoint: the EMA model behind the configured sampler (or
+/// `sampler`, e.g. DDIM-10 for a policy trained with DDPM-100 in its config), inside the
+/// receding-horizon executor. Call reset(seed) then act(observation) each control step. Throws
+/// std::invalid_argument as load_checkpoint, or for sampler settings the schedule cannot take.
+std::unique_ptr<RecedingHorizonExecutor> load_policy(
+    const std::string& path, const std::optional<SamplerSettings>& sampler = std::nullopt);
 
 }  // namespace ddpm_policy
