@@ -47,6 +47,13 @@ bool in_ddpm_section(const std::string& name) {
   return name != "obs_dim" && name != "action_dim" && name != "seed";
 }
 
+const std::map<std::string, ppo::ActionMode>& action_mode_names() {
+  static const std::map<std::string, ppo::ActionMode> names = {
+      {"stochastic", ppo::ActionMode::kStochastic},
+      {"deterministic", ppo::ActionMode::kDeterministic}};
+  return names;
+}
+
 template <class Enum>
 Enum enum_from(const std::map<std::string, Enum>& names, YamlFields& fields,
                const std::string& key) {
@@ -193,6 +200,7 @@ PipelineConfig load_pipeline_config(const std::filesystem::path& path) {
   YamlFields collect = top.section("collect");
   config.collect.target_successes =
       static_cast<int>(collect.integer("target_successes", 1, kMaxInt));
+  config.collect.mode = enum_from(action_mode_names(), collect, "mode");
   config.collect.max_episodes = static_cast<int>(collect.integer("max_episodes", 1, kMaxInt));
   config.collect.keep_training_successes = collect.boolean("keep_training_successes");
   config.collect.first_seed = static_cast<std::uint64_t>(
@@ -238,6 +246,7 @@ std::string to_yaml(const PipelineConfig& config) {
   out << YAML::Key << "ppo" << YAML::Value << ppo;
   out << YAML::Key << "collect" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "target_successes" << YAML::Value << config.collect.target_successes;
+  out << YAML::Key << "mode" << YAML::Value << enum_name(action_mode_names(), config.collect.mode);
   out << YAML::Key << "max_episodes" << YAML::Value << config.collect.max_episodes;
   out << YAML::Key << "keep_training_successes" << YAML::Value
       << config.collect.keep_training_successes;

@@ -37,7 +37,7 @@ std::vector<std::string> run_collect_stage(const StageContext& context) {
     ppo::EvalRequest request;
     const int count = std::min(kBatchEpisodes, collect.max_episodes - episodes);
     request.seeds = ppo::seed_range(collect.first_seed + episodes, count);
-    request.mode = ppo::ActionMode::kStochastic;
+    request.mode = collect.mode;
     request.sampling_seed = ppo::mix_seed(config.seed, 2);  // stream 2: collection noise
     request.num_envs = static_cast<std::size_t>(std::min(kEnvsPerBatch, count));
     request.num_threads = static_cast<std::size_t>(collect.threads);

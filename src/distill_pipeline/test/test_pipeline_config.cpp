@@ -106,6 +106,10 @@ TEST(PipelineConfig, NamesTheFileAndFieldOfEveryBadValue) {
   path = edited_preset("sampler: ddim", "sampler: euler");
   EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
               fails_with(name(path) + "ddpm.sampler must be ddim or ddpm (got 'euler')"));
+  path = edited_preset("  mode: stochastic", "  mode: greedy");
+  EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
+              fails_with(name(path) +
+                         "collect.mode must be deterministic or stochastic (got 'greedy')"));
   path = edited_preset("  total_timesteps: 1600", "  total_timesteps: 1600\n  seed: 3");
   EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
               fails_with(name(path) + "ppo.seed must not be set"));

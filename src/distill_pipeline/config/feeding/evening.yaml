@@ -39,6 +39,7 @@ ppo:                     # ppo::Config (src/ppo/include/ppo/config.hpp); seed an
 
 collect:                 # stochastic roll-outs of the trained PPO policy
   target_successes: 1000      # the paper: 1000 successful trajectories per task
+  mode: stochastic            # PPO's sampled actions (the paper); deterministic: the mean action
   max_episodes: 20000         # cap on roll-outs (33 % success needs about 3000)
   keep_training_successes: true  # also keep successes PPO met while training (paper, Discussion)
   first_seed: 2000000         # roll-out seeds first_seed, first_seed + 1, ... (disjoint from eval)

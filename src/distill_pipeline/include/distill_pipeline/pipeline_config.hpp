@@ -9,6 +9,7 @@
 #include "assistive_sim/env.hpp"
 #include "ddpm_policy/config.hpp"
 #include "ppo/config.hpp"
+#include "ppo/policy.hpp"
 
 namespace distill_pipeline {
 
@@ -20,6 +21,9 @@ struct EnvConfig {
 /// Stage collect: stochastic roll-outs of the trained PPO policy.
 struct CollectConfig {
   int target_successes = 1000;          // stop after this many successes (the paper: 1000)
+  // PPO's actions in the roll-outs: sampled (the paper's trajectories of the PPO policy) or its
+  // mean action (an ablation: demonstrations without the exploration noise).
+  ppo::ActionMode mode = ppo::ActionMode::kStochastic;
   int max_episodes = 20000;             // cap on roll-outs when successes are rare
   bool keep_training_successes = true;  // also keep successes PPO met while training (paper, end)
   std::uint64_t first_seed = 2000000;   // roll-out seeds first_seed, first_seed + 1, ...
