@@ -30,6 +30,21 @@ IkRequest end_effector_request(const Model& model) {
   return request;
 }
 
+// A configuration away from the zero pose.
+Eigen::VectorXd goal_configuration(const Model& model) {
+  Eigen::VectorXd goal = Eigen::VectorXd::Zero(model.nq);
+  goal.head<7>() << 1.0, 2.5, 0.5, 2.0, 0.3, 3.5, 0.2;
+  return goal;
+}
+
+// An end-effector request whose target is the pose the end effector has at `q`.
+IkRequest request_to_reach(const Model& model, Data& data, const Eigen::VectorXd& q) {
+  IkRequest request = end_effector_request(model);
+  jaco_model::forward_kinematics(model, data, q);
+  request.target = jaco_model::frame_pose(model, data, request.frame);
+  return request;
+}
+
 TEST(SolveIk, RoundTripsAThousandRandomReachablePoses) {
   const Model& model = jaco();
   Data data(model);
@@ -76,11 +91,8 @@ TEST(SolveIk, PositionOnlyRequestReachesThePointWithAnyOrientation) {
 TEST(SolveIk, SameRequestGivesTheSameSolution) {
   const Model& model = jaco();
   Data data(model);
-  IkRequest request = end_effector_request(model);
-  Eigen::VectorXd goal = Eigen::VectorXd::Zero(model.nq);
-  goal.head<7>() << 1.0, 2.5, 0.5, 2.0, 0.3, 3.5, 0.2;
-  jaco_model::forward_kinematics(model, data, goal);
-  request.target = jaco_model::frame_pose(model, data, request.frame);
+  const Eigen::VectorXd goal = goal_configuration(model);
+  IkRequest request = request_to_reach(model, data, goal);
   request.q_seed[1] = M_PI;  // a stretched-out seed, far from the goal
   request.q_seed[3] = M_PI;
   request.seed = 99;
@@ -95,11 +107,8 @@ TEST(SolveIk, SameRequestGivesTheSameSolution) {
 TEST(SolveIk, RandomFirstAttemptsReachTheTargetWithArmConfigurationsThatDifferPerSeed) {
   const Model& model = jaco();
   Data data(model);
-  IkRequest request = end_effector_request(model);
-  Eigen::VectorXd goal = Eigen::VectorXd::Zero(model.nq);
-  goal.head<7>() << 1.0, 2.5, 0.5, 2.0, 0.3, 3.5, 0.2;
-  jaco_model::forward_kinematics(model, data, goal);
-  request.target = jaco_model::frame_pose(model, data, request.frame);
+  const Eigen::VectorXd goal = goal_configuration(model);
+  IkRequest request = request_to_reach(model, data, goal);
   request.q_seed = goal;  // from the seed, the first attempt would return the goal itself
   request.first_attempt_from_seed = false;
   std::vector<Eigen::VectorXd> solutions;
