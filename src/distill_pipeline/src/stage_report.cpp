@@ -176,8 +176,8 @@ std::vector<std::string> write_report_files(const RunDirectory& run, const Pipel
           " environment steps (ppo.total_timesteps " + std::to_string(config.ppo.total_timesteps) +
           "), seed " + std::to_string(config.seed) + ".",
       "Data: " + filter.at("rollouts").dump() +
-          " stochastic PPO roll-outs; the diffusion policy "
-          "learned from " +
+          (config.collect.mode == ppo::ActionMode::kStochastic ? " stochastic" : " deterministic") +
+          " PPO roll-outs; the diffusion policy learned from " +
           filter.at("trajectories").dump() + " trajectories (" +
           filter.at("collected_successes").dump() + " collected successes, " +
           filter.at("training_successes").dump() + " kept from training" +
