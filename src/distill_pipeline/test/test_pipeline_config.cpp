@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -69,6 +70,24 @@ TEST(PipelineConfig, PaperAndEveningPresetsCarryThePapersBudgets) {
       EXPECT_TRUE(load(task).env.terminate_on_success) << preset << " " << task;
     }
   }
+}
+
+TEST(PipelineConfig, EveryShippedAblationLoadsAndKeepsTheEveningPresetsPpoAndEvaluation) {
+  const distill_pipeline::PipelineConfig evening = distill_pipeline::load_pipeline_config(
+      distill_pipeline::preset_path(kConfigDir, "feeding", "evening"));
+  int ablations = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kConfigDir / "ablations")) {
+    const distill_pipeline::PipelineConfig config =
+        distill_pipeline::load_pipeline_config(entry.path());
+    // --reuse needs the evening run's PPO stage: same task, seed, env and ppo section.
+    EXPECT_EQ(config.task, evening.task) << entry.path();
+    EXPECT_EQ(config.seed, evening.seed) << entry.path();
+    EXPECT_EQ(ppo::to_yaml(config.ppo), ppo::to_yaml(evening.ppo)) << entry.path();
+    EXPECT_EQ(config.eval.episodes, evening.eval.episodes) << entry.path();
+    EXPECT_EQ(config.eval.first_seed, evening.eval.first_seed) << entry.path();
+    ++ablations;
+  }
+  EXPECT_GE(ablations, 4);
 }
 
 TEST(PipelineConfig, SetSeedMovesEveryDerivedSeed) {
