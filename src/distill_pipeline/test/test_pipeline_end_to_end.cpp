@@ -13,25 +13,15 @@
 #include "distill_pipeline/stages.hpp"
 #include "distill_pipeline/trajectory_dataset.hpp"
 #include "eval/image.hpp"
+#include "tiny_run.hpp"
 
 namespace {
 
 namespace files = distill_pipeline::run_files;
+using distill_pipeline::testing::read_file;
+using distill_pipeline::testing::scratch_dir;
+using distill_pipeline::testing::tiny_request;
 const std::filesystem::path kConfigDir = DISTILL_PIPELINE_SOURCE_CONFIG_DIR;
-
-std::string read(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
-std::filesystem::path scratch(const std::string& name) {
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("dp_e2e_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(path);
-  return path;
-}
 
 // The stored fields of a dataset, for comparing two files by content (HDF5 files carry
 // creation times, so equal datasets need not be equal bytes).
@@ -46,16 +36,8 @@ std::vector<std::vector<float>> dataset_contents(const std::filesystem::path& pa
   return fields;
 }
 
-distill_pipeline::RunRequest tiny_request(const std::filesystem::path& out) {
-  distill_pipeline::RunRequest request;
-  request.config = distill_pipeline::load_pipeline_config(
-      distill_pipeline::preset_path(kConfigDir, "feeding", "tiny"));
-  request.out = out;
-  return request;
-}
-
 TEST(PipelineEndToEnd, TinyPresetRunsEveryStageAndLeavesReportAndDatasets) {
-  const auto out = scratch("tiny");
+  const auto out = scratch_dir("tiny");
   std::ostringstream log;
   distill_pipeline::RunRequest request = tiny_request(out);
   request.log = &log;
@@ -70,7 +52,7 @@ TEST(PipelineEndToEnd, TinyPresetRunsEveryStageAndLeavesReportAndDatasets) {
         "eval/success_rates.svg", "config.yaml", "manifest.json"}) {
     EXPECT_TRUE(std::filesystem::is_regular_file(out / file)) << file;
   }
-  const nlohmann::json manifest = nlohmann::json::parse(read(out / "manifest.json"));
+  const nlohmann::json manifest = nlohmann::json::parse(read_file(out / "manifest.json"));
   ASSERT_EQ(manifest.at("stages").size(), distill_pipeline::stage_names().size());
 
   const distill_pipeline::TrajectoryDataset rollouts =
@@ -86,13 +68,13 @@ TEST(PipelineEndToEnd, TinyPresetRunsEveryStageAndLeavesReportAndDatasets) {
     EXPECT_EQ(t.actions.size(), t.length() * t.act_dim);
   }
 
-  const nlohmann::json report = nlohmann::json::parse(read(out / files::kReportJson));
+  const nlohmann::json report = nlohmann::json::parse(read_file(out / files::kReportJson));
   const nlohmann::json& policies = report.at("tasks").at(0).at("policies");
   ASSERT_EQ(policies.size(), 3u);
   for (const nlohmann::json& policy : policies) {
     EXPECT_EQ(policy.at("episodes"), request.config.eval.episodes);
   }
-  EXPECT_THAT(read(out / files::kReportMarkdown), testing::HasSubstr("| Feeding |"));
+  EXPECT_THAT(read_file(out / files::kReportMarkdown), testing::HasSubstr("| Feeding |"));
 
   // The eval stage recorded a success or a failure of every policy, replayed exactly from their
   // seeds, and the report shows a contact sheet of each with six keyframes.
@@ -105,7 +87,7 @@ TEST(PipelineEndToEnd, TinyPresetRunsEveryStageAndLeavesReportAndDatasets) {
   }
   for (const nlohmann::json& figure : figures) {
     const std::string path = figure.at("path");
-    EXPECT_THAT(read(out / files::kReportMarkdown), testing::HasSubstr("](" + path + ")"));
+    EXPECT_THAT(read_file(out / files::kReportMarkdown), testing::HasSubstr("](" + path + ")"));
     const eval::Image sheet = eval::read_png(out / "eval" / path);
     EXPECT_EQ(sheet.width, 4 + 6 * (320 + 4)) << path;
     const std::string recording = "eval/recordings/" +
@@ -114,12 +96,12 @@ TEST(PipelineEndToEnd, TinyPresetRunsEveryStageAndLeavesReportAndDatasets) {
   }
 
   // The report command rebuilds the same report from the run directory alone.
-  const std::string before = read(out / files::kReportJson);
+  const std::string before = read_file(out / files::kReportJson);
   const std::string run_dir = out.string();
   const char* argv[] = {"distill_pipeline", "report", run_dir.c_str()};
   std::ostringstream cli_out, cli_err;
   EXPECT_EQ(distill_pipeline::run_cli(3, argv, cli_out, cli_err), 0) << cli_err.str();
-  EXPECT_EQ(read(out / files::kReportJson), before);
+  EXPECT_EQ(read_file(out / files::kReportJson), before);
   EXPECT_THAT(cli_out.str(), testing::HasSubstr("| Feeding |"));
 
   // Rerunning the same request skips every stage.
@@ -141,10 +123,10 @@ std::string rows_of(const std::string& csv, const std::string& policy) {
 }
 
 TEST(PipelineEndToEnd, ResumingAfterInterruptionsGivesTheUninterruptedResults) {
-  const auto reference = scratch("reference");
+  const auto reference = scratch_dir("reference");
   distill_pipeline::run_pipeline(tiny_request(reference));
 
-  const auto resumed = scratch("resumed");
+  const auto resumed = scratch_dir("resumed");
   distill_pipeline::RunRequest request = tiny_request(resumed);
   request.interrupt_ppo_after_update = 1;
   EXPECT_THROW(distill_pipeline::run_pipeline(request), distill_pipeline::Interrupted);
@@ -164,10 +146,10 @@ TEST(PipelineEndToEnd, ResumingAfterInterruptionsGivesTheUninterruptedResults) {
   // diffusion checkpoint and loss log, same episodes for every policy.
   EXPECT_EQ(dataset_contents(resumed / files::kSuccesses),
             dataset_contents(reference / files::kSuccesses));
-  EXPECT_EQ(read(resumed / files::kDdpmCheckpoint), read(reference / files::kDdpmCheckpoint));
-  EXPECT_EQ(read(resumed / files::kDdpmLoss), read(reference / files::kDdpmLoss));
-  const std::string resumed_csv = read(resumed / files::kEpisodes);
-  const std::string reference_csv = read(reference / files::kEpisodes);
+  EXPECT_EQ(read_file(resumed / files::kDdpmCheckpoint), read_file(reference / files::kDdpmCheckpoint));
+  EXPECT_EQ(read_file(resumed / files::kDdpmLoss), read_file(reference / files::kDdpmLoss));
+  const std::string resumed_csv = read_file(resumed / files::kEpisodes);
+  const std::string reference_csv = read_file(reference / files::kEpisodes);
   for (const char* policy : {distill_pipeline::policy_names::kPpoStochastic,
                              distill_pipeline::policy_names::kPpoDeterministic,
                              distill_pipeline::policy_names::kDiffusion}) {
@@ -180,10 +162,10 @@ TEST(PipelineEndToEnd, ResumingAfterInterruptionsGivesTheUninterruptedResults) {
 }
 
 TEST(PipelineEndToEnd, AnAblationOfTheDdpmSectionReusesPpoAndTheDataOfAnotherRun) {
-  const auto base = scratch("reuse_base");
+  const auto base = scratch_dir("reuse_base");
   distill_pipeline::run_pipeline(tiny_request(base));
 
-  const auto ablation = scratch("reuse_ablation");
+  const auto ablation = scratch_dir("reuse_ablation");
   distill_pipeline::RunRequest request = tiny_request(ablation);
   request.config.ddpm.epochs += 1;
   request.reuse_from = base;
@@ -194,9 +176,9 @@ TEST(PipelineEndToEnd, AnAblationOfTheDdpmSectionReusesPpoAndTheDataOfAnotherRun
     EXPECT_THAT(log.str(), testing::HasSubstr("[" + std::string(stage) + "] reused from"));
   }
   EXPECT_THAT(log.str(), testing::HasSubstr("[ddpm] starting"));
-  EXPECT_EQ(read(ablation / files::kPpoPolicy), read(base / files::kPpoPolicy));
-  EXPECT_EQ(read(ablation / files::kSuccesses), read(base / files::kSuccesses));
-  EXPECT_NE(read(ablation / files::kDdpmLoss), read(base / files::kDdpmLoss));
+  EXPECT_EQ(read_file(ablation / files::kPpoPolicy), read_file(base / files::kPpoPolicy));
+  EXPECT_EQ(read_file(ablation / files::kSuccesses), read_file(base / files::kSuccesses));
+  EXPECT_NE(read_file(ablation / files::kDdpmLoss), read_file(base / files::kDdpmLoss));
   EXPECT_TRUE(std::filesystem::exists(ablation / files::kEpisodes));
   // Rerunning the ablation finds every stage finished in its own directory.
   std::ostringstream again;
@@ -205,7 +187,7 @@ TEST(PipelineEndToEnd, AnAblationOfTheDdpmSectionReusesPpoAndTheDataOfAnotherRun
   EXPECT_THAT(again.str(), testing::Not(testing::HasSubstr("starting")));
 
   // Another sampler is eval's choice only: the trained diffusion policy is reused too.
-  const auto resampled = scratch("reuse_resampled");
+  const auto resampled = scratch_dir("reuse_resampled");
   distill_pipeline::RunRequest sampled = tiny_request(resampled);
   sampled.config.ddpm.sampler = ddpm_policy::SamplerKind::kDdpm;  // the tiny preset: DDIM-4
   sampled.config.ddpm.inference_steps = sampled.config.ddpm.train_timesteps;
@@ -215,10 +197,10 @@ TEST(PipelineEndToEnd, AnAblationOfTheDdpmSectionReusesPpoAndTheDataOfAnotherRun
   distill_pipeline::run_pipeline(sampled);
   EXPECT_THAT(sampled_log.str(), testing::HasSubstr("[ddpm] reused from"));
   EXPECT_THAT(sampled_log.str(), testing::HasSubstr("[eval] starting"));
-  EXPECT_EQ(read(resampled / files::kDdpmCheckpoint), read(base / files::kDdpmCheckpoint));
+  EXPECT_EQ(read_file(resampled / files::kDdpmCheckpoint), read_file(base / files::kDdpmCheckpoint));
 
   // Another seed changes PPO's inputs: nothing is reused.
-  const auto reseeded = scratch("reuse_reseeded");
+  const auto reseeded = scratch_dir("reuse_reseeded");
   distill_pipeline::RunRequest other = tiny_request(reseeded);
   distill_pipeline::set_seed(other.config, other.config.seed + 1);
   other.reuse_from = base;
@@ -232,7 +214,7 @@ TEST(PipelineEndToEnd, AnAblationOfTheDdpmSectionReusesPpoAndTheDataOfAnotherRun
 }
 
 TEST(PipelineEndToEnd, AnUnreadableCheckpointIsReportedByNameWithStatusTwo) {
-  const auto out = scratch("corrupt");
+  const auto out = scratch_dir("corrupt");
   distill_pipeline::RunRequest request = tiny_request(out);
   request.interrupt_ppo_after_update = 1;
   EXPECT_THROW(distill_pipeline::run_pipeline(request), distill_pipeline::Interrupted);
