@@ -74,6 +74,17 @@ int clean_targets(const std::vector<Eigen::Vector3d>& contacts,
 
 namespace {
 
+/// The pose of an FCL object, copied from its rotation and translation. Not getTransform():
+/// Debian's libfcl is built for generic x86-64, so the Transform3d it returns is 16-byte aligned,
+/// while this build's Eigen (AVX-512) assumes 64 bytes for that type (UBSan: misaligned
+/// reference). Matrix3d and Vector3d carry no such requirement.
+Eigen::Isometry3d pose_of(const fcl::CollisionObjectd& object) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = object.getRotation();
+  pose.translation() = object.getTranslation();
+  return pose;
+}
+
 /// Surface points of `capsule` that touch `box`: the capsule's axis sampled every `spacing`, a
 /// sample's sphere of the capsule radius within `gap` of the box giving the sphere's point nearest
 /// the box. Appends to `out`; returns false when the pair is not a box and a capsule.
@@ -82,8 +93,9 @@ bool capsule_box_patch(const fcl::CollisionObjectd& capsule, const fcl::Collisio
   const auto* c = dynamic_cast<const fcl::Capsuled*>(capsule.collisionGeometry().get());
   const auto* b = dynamic_cast<const fcl::Boxd*>(box.collisionGeometry().get());
   if (!c || !b) return false;
-  const fcl::Transform3d& capsule_pose = capsule.getTransform();
-  const fcl::Transform3d box_inverse = box.getTransform().inverse();
+  const Eigen::Isometry3d capsule_pose = pose_of(capsule);
+  const Eigen::Isometry3d box_pose = pose_of(box);
+  const Eigen::Isometry3d box_inverse = box_pose.inverse();
   const Eigen::Vector3d half = 0.5 * b->side;
   const int samples = 1 + static_cast<int>(std::ceil(c->lz / spacing));
   for (int i = 0; i <= samples; ++i) {
@@ -91,7 +103,7 @@ bool capsule_box_patch(const fcl::CollisionObjectd& capsule, const fcl::Collisio
     const Eigen::Vector3d centre = capsule_pose * Eigen::Vector3d(0, 0, z);
     const Eigen::Vector3d local = box_inverse * centre;
     const Eigen::Vector3d nearest_local = local.cwiseMax(-half).cwiseMin(half);
-    const Eigen::Vector3d to_box = box.getTransform() * nearest_local - centre;
+    const Eigen::Vector3d to_box = box_pose * nearest_local - centre;
     const double distance = to_box.norm();
     if (distance > c->radius + gap || distance == 0.0) continue;  // apart, or axis inside the box
     out.push_back(centre + c->radius / distance * to_box);
