@@ -25,24 +25,31 @@ Eigen::Vector3d box_inertia(double mass, const Eigen::Vector3d& size) {
   return mass / 12.0 * Eigen::Vector3d(s2.y() + s2.z(), s2.x() + s2.z(), s2.x() + s2.y());
 }
 
+/// One wall panel `side` wide and `height` high (measured vertically), `thickness` thick, leaning
+/// outward by `lean` rad, turned by `azimuth` about z; the middle of its inner face lies
+/// `inner_distance` out from the z axis of `frame`, at half the height.
+void add_leaning_panel(double inner_distance, double side, double height, double thickness,
+                       double lean, double azimuth, const Eigen::Isometry3d& frame,
+                       std::vector<Shape>& shapes) {
+  const Eigen::Matrix3d around =
+      Eigen::AngleAxisd(azimuth, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d tilt = Eigen::AngleAxisd(lean, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  // Middle of the panel's inner face, then half a thickness along its outward normal.
+  const Eigen::Vector3d inner_middle(inner_distance, 0, 0.5 * height);
+  const Eigen::Vector3d centre = inner_middle + 0.5 * thickness * (tilt * Eigen::Vector3d::UnitX());
+  shapes.push_back(Shape::box(Eigen::Vector3d(thickness, side, height / std::cos(lean)),
+                              frame * at(around * centre, around * tilt)));
+}
+
 /// Eight wall panels around a regular octagon of inner apothem `apothem` at the floor (z = 0 of
 /// `frame`), leaning outward by `lean` rad from the vertical, `height` high.
 void add_octagon_walls(double apothem, double height, double thickness, double lean,
                        const Eigen::Isometry3d& frame, std::vector<Shape>& shapes) {
   const double top_apothem = apothem + height * std::tan(lean);
   const double side = 2.0 * (top_apothem + thickness) * std::tan(M_PI / 8.0);
-  const double length = height / std::cos(lean);
   for (int k = 0; k < 8; ++k) {
-    const Eigen::Matrix3d around =
-        Eigen::AngleAxisd(k * M_PI / 4.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    const Eigen::Matrix3d tilt =
-        Eigen::AngleAxisd(lean, Eigen::Vector3d::UnitY()).toRotationMatrix();
-    // Middle of the panel's inner face, then half a thickness along its outward normal.
-    const Eigen::Vector3d inner_middle(0.5 * (apothem + top_apothem), 0, 0.5 * height);
-    const Eigen::Vector3d centre =
-        inner_middle + 0.5 * thickness * (tilt * Eigen::Vector3d::UnitX());
-    shapes.push_back(Shape::box(Eigen::Vector3d(thickness, side, length),
-                                frame * at(around * centre, around * tilt)));
+    add_leaning_panel(0.5 * (apothem + top_apothem), side, height, thickness, lean, k * M_PI / 4.0,
+                      frame, shapes);
   }
 }
 
@@ -53,18 +60,10 @@ void add_rectangular_walls(const Eigen::Vector2d& half, double height, double th
                            double lean, const Eigen::Isometry3d& frame,
                            std::vector<Shape>& shapes) {
   const double overhang = height * std::tan(lean);
-  const double length = height / std::cos(lean);
-  const Eigen::Matrix3d tilt = Eigen::AngleAxisd(lean, Eigen::Vector3d::UnitY()).toRotationMatrix();
   for (int k = 0; k < 4; ++k) {  // outward normals +x, +y, -x, -y
     const int axis = k % 2;
-    const Eigen::Matrix3d around =
-        Eigen::AngleAxisd(k * M_PI / 2.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    const double side = 2.0 * (half[1 - axis] + overhang + thickness);
-    const Eigen::Vector3d inner_middle(half[axis] + 0.5 * overhang, 0, 0.5 * height);
-    const Eigen::Vector3d centre =
-        inner_middle + 0.5 * thickness * (tilt * Eigen::Vector3d::UnitX());
-    shapes.push_back(Shape::box(Eigen::Vector3d(thickness, side, length),
-                                frame * at(around * centre, around * tilt)));
+    add_leaning_panel(half[axis] + 0.5 * overhang, 2.0 * (half[1 - axis] + overhang + thickness),
+                      height, thickness, lean, k * M_PI / 2.0, frame, shapes);
   }
 }
 
