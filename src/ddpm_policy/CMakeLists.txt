@@ -19,6 +19,7 @@ add_library(ddpm_policy
   src/diffusion_transformer.cpp
   src/executor.cpp
   src/hdf5_trajectories.cpp
+  src/mlp_bc.cpp
   src/noise_schedule.cpp
   src/normalizer.cpp
   src/random.cpp
@@ -76,6 +77,7 @@ if(BUILD_TESTING)
     test/test_executor.cpp
     test/test_hdf5_trajectories.cpp
     test/test_learning.cpp
+    test/test_mlp_bc.cpp
     test/test_noise_schedule.cpp
     test/test_normalizer.cpp
     test/test_sampler.cpp

@@ -21,6 +21,7 @@ find_package(CLI11 CONFIG REQUIRED)
 add_library(distill_pipeline
   src/cli.cpp
   src/diffusion_eval_policy.cpp
+  src/mlp_bc_eval_policy.cpp
   src/pipeline.cpp
   src/pipeline_config.cpp
   src/ppo_eval_policy.cpp
@@ -28,6 +29,7 @@ add_library(distill_pipeline
   src/run_directory.cpp
   src/sha256.cpp
   src/sim_ppo_env.cpp
+  src/stage_bc.cpp
   src/stage_collect.cpp
   src/stage_ddpm.cpp
   src/stage_eval.cpp

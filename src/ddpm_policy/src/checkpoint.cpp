@@ -28,33 +28,6 @@ Map take_prefixed(const std::string& prefix, const Map& from) {
   return taken;
 }
 
-nn_core::Tensor row_tensor(const Eigen::RowVectorXf& values) {
-  return nn_core::Tensor::from_vector(
-      nn_core::Shape({values.size()}),
-      std::vector<float>(values.data(), values.data() + values.size()));
-}
-
-Eigen::RowVectorXf row_vector(const nn_core::StateDict& tensors, const std::string& name,
-                              int expected_size, const std::string& path) {
-  const auto found = tensors.find(name);
-  if (found == tensors.end()) throw std::invalid_argument(path + ": missing tensor " + name);
-  const nn_core::Tensor& tensor = found->second;
-  if (tensor.dim() != 1 || tensor.numel() != expected_size) {
-    throw std::invalid_argument(path + ": tensor " + name + " must have shape [" +
-                                std::to_string(expected_size) + "] (got " + tensor.shape().str() +
-                                ")");
-  }
-  return Eigen::Map<const Eigen::RowVectorXf>(tensor.data(), expected_size);
-}
-
-MinMaxNormalizer read_normalizer(const nn_core::StateDict& tensors, const std::string& which,
-                                 int dim, const std::string& path) {
-  const std::string prefix = "normalizer." + which + ".";
-  return MinMaxNormalizer::from_parameters(row_vector(tensors, prefix + "scale", dim, path),
-                                           row_vector(tensors, prefix + "offset", dim, path),
-                                           path + ": " + prefix + "{scale,offset}");
-}
-
 std::shared_ptr<DiffusionTransformer> read_model(const nn_core::StateDict& tensors,
                                                  const std::string& prefix, const Config& config,
                                                  const std::string& path) {
@@ -85,6 +58,16 @@ Integer read_counter(const nn_core::Metadata& metadata, const std::string& key,
 
 }  // namespace
 
+nn_core::Checkpoint load_safetensors_of_format(const std::string& path, const std::string& format) {
+  nn_core::Checkpoint file = nn_core::load_safetensors(path);
+  const auto found = file.metadata.find("format");
+  if (found == file.metadata.end() || found->second != format) {
+    throw std::invalid_argument(path + ": metadata format must be " + format + " (got " +
+                                (found == file.metadata.end() ? "none" : found->second) + ")");
+  }
+  return file;
+}
+
 void save_checkpoint(const std::string& path, const TrainingState& state) {
   if (!state.model || !state.ema_model || state.ema_state.tensors.empty()) {
     throw std::invalid_argument("save_checkpoint " + path +
@@ -94,10 +77,7 @@ void save_checkpoint(const std::string& path, const TrainingState& state) {
   put_prefixed("model.", state.model->state_dict(), file.tensors);
   put_prefixed("ema.", state.ema_state.tensors, file.tensors);
   put_prefixed("optimizer.", state.optimizer_state.tensors, file.tensors);
-  file.tensors["normalizer.obs.scale"] = row_tensor(state.normalizer.obs.scale());
-  file.tensors["normalizer.obs.offset"] = row_tensor(state.normalizer.obs.offset());
-  file.tensors["normalizer.action.scale"] = row_tensor(state.normalizer.action.scale());
-  file.tensors["normalizer.action.offset"] = row_tensor(state.normalizer.action.offset());
+  put_normalizer_tensors(state.normalizer, file.tensors);
   file.metadata = config_to_metadata(state.config);
   put_prefixed("optimizer.", state.optimizer_state.metadata, file.metadata);
   put_prefixed("ema.", state.ema_state.metadata, file.metadata);
@@ -109,17 +89,11 @@ void save_checkpoint(const std::string& path, const TrainingState& state) {
 }
 
 TrainingState load_checkpoint(const std::string& path) {
-  const nn_core::Checkpoint file = nn_core::load_safetensors(path);
-  const auto format = file.metadata.find("format");
-  if (format == file.metadata.end() || format->second != kFormat) {
-    throw std::invalid_argument(path + ": metadata format must be " + std::string(kFormat) +
-                                " (got " +
-                                (format == file.metadata.end() ? "none" : format->second) + ")");
-  }
+  const nn_core::Checkpoint file = load_safetensors_of_format(path, kFormat);
   TrainingState state;
   state.config = config_from_metadata(file.metadata, path);
-  state.normalizer.obs = read_normalizer(file.tensors, "obs", state.config.obs_dim, path);
-  state.normalizer.action = read_normalizer(file.tensors, "action", state.config.action_dim, path);
+  state.normalizer = read_normalizer_tensors(file.tensors, state.config.obs_dim,
+                                             state.config.action_dim, path);
   state.model = read_model(file.tensors, "model.", state.config, path);
   try {
     state.model->load_extra_state(take_prefixed("model.", file.metadata));

@@ -5,6 +5,38 @@
 
 namespace ddpm_policy {
 
+namespace {
+
+nn_core::Tensor row_tensor(const Eigen::RowVectorXf& values) {
+  return nn_core::Tensor::from_vector(
+      nn_core::Shape({values.size()}),
+      std::vector<float>(values.data(), values.data() + values.size()));
+}
+
+Eigen::RowVectorXf row_vector(const nn_core::StateDict& tensors, const std::string& name,
+                              int expected_size, const std::string& path) {
+  const auto found = tensors.find(name);
+  if (found == tensors.end()) throw std::invalid_argument(path + ": missing tensor " + name);
+  const nn_core::Tensor& tensor = found->second;
+  if (tensor.dim() != 1 || tensor.numel() != expected_size) {
+    throw std::invalid_argument(path + ": tensor " + name + " must have shape [" +
+                                std::to_string(expected_size) + "] (got " + tensor.shape().str() +
+                                ")");
+  }
+  return Eigen::Map<const Eigen::RowVectorXf>(tensor.data(), expected_size);
+}
+
+MinMaxNormalizer read_normalizer(const nn_core::StateDict& tensors, const std::string& which,
+                                 int dim, const std::string& path) {
+  const std::string prefix = "normalizer." + which + ".";
+  return MinMaxNormalizer::from_parameters(row_vector(tensors, prefix + "scale", dim, path),
+                                           row_vector(tensors, prefix + "offset", dim, path),
+                                           path + ": " + prefix + "{scale,offset}");
+}
+
+}  // namespace
+
+
 MinMaxNormalizer MinMaxNormalizer::fit(const RowMatrix& samples) {
   if (samples.rows() == 0 || samples.cols() == 0) {
     throw std::invalid_argument(
@@ -74,6 +106,19 @@ RowMatrix MinMaxNormalizer::normalize(const RowMatrix& x) const {
 RowMatrix MinMaxNormalizer::unnormalize(const RowMatrix& x) const {
   require_columns(x, "unnormalize");
   return (x.array().rowwise() - offset_.array()).rowwise() / scale_.array();
+}
+
+void put_normalizer_tensors(const PolicyNormalizer& normalizer, nn_core::StateDict& tensors) {
+  tensors["normalizer.obs.scale"] = row_tensor(normalizer.obs.scale());
+  tensors["normalizer.obs.offset"] = row_tensor(normalizer.obs.offset());
+  tensors["normalizer.action.scale"] = row_tensor(normalizer.action.scale());
+  tensors["normalizer.action.offset"] = row_tensor(normalizer.action.offset());
+}
+
+PolicyNormalizer read_normalizer_tensors(const nn_core::StateDict& tensors, int obs_dim,
+                                         int action_dim, const std::string& path) {
+  return {read_normalizer(tensors, "obs", obs_dim, path),
+          read_normalizer(tensors, "action", action_dim, path)};
 }
 
 }  // namespace ddpm_policy

@@ -6,12 +6,12 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
-#include <numeric>
 #include <ostream>
 #include <sstream>
 
 #include "ddpm_policy/config_fields.hpp"
 #include "ddpm_policy/noise_schedule.hpp"
+#include "ddpm_policy/random.hpp"
 #include "ddpm_policy/window_dataset.hpp"
 
 namespace ddpm_policy {
@@ -27,17 +27,7 @@ std::string diverged_message(int64_t step, float loss) {
 
 /// Fills obs_dim/action_dim from the data when unset and checks them otherwise.
 Config config_for_data(Config config, const std::vector<Trajectory>& trajectories) {
-  validate_trajectories(trajectories, "train");
-  const int obs_dim = static_cast<int>(trajectories.front().observations.cols());
-  const int action_dim = static_cast<int>(trajectories.front().actions.cols());
-  if (config.obs_dim == 0) config.obs_dim = obs_dim;
-  if (config.action_dim == 0) config.action_dim = action_dim;
-  if (config.obs_dim != obs_dim || config.action_dim != action_dim) {
-    throw std::invalid_argument("train: config expects obs_dim " + std::to_string(config.obs_dim) +
-                                " and action_dim " + std::to_string(config.action_dim) +
-                                ", the trajectories have " + std::to_string(obs_dim) + " and " +
-                                std::to_string(action_dim));
-  }
+  take_dims_from_data(trajectories, config.obs_dim, config.action_dim, "train");
   config.validate("train");
   return config;
 }
@@ -67,21 +57,6 @@ std::vector<Trajectory> normalized(const std::vector<Trajectory>& trajectories,
                       normalizer.action.normalize(trajectory.actions)});
   }
   return result;
-}
-
-/// The generator of one epoch: a pure function of (seed, epoch), so resuming at an epoch
-/// boundary replays exactly what an uninterrupted run draws.
-nn_core::Generator epoch_generator(std::uint64_t seed, int epoch) {
-  return nn_core::Generator(seed ^ (0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(epoch + 1)));
-}
-
-std::vector<int> shuffled_indices(int count, nn_core::Generator& generator) {
-  std::vector<int> indices(count);
-  std::iota(indices.begin(), indices.end(), 0);
-  for (int i = count - 1; i > 0; --i) {
-    std::swap(indices[i], indices[generator.below(static_cast<uint64_t>(i) + 1)]);
-  }
-  return indices;
 }
 
 nn_core::Tensor to_tensor(const RowMatrix& values, int64_t batch) {

@@ -57,4 +57,19 @@ RowMatrix stack_actions(const std::vector<Trajectory>& trajectories) {
   return stack(trajectories, &Trajectory::actions);
 }
 
+void take_dims_from_data(const std::vector<Trajectory>& trajectories, int& obs_dim,
+                         int& action_dim, const std::string& where) {
+  validate_trajectories(trajectories, where);
+  const int data_obs_dim = static_cast<int>(trajectories.front().observations.cols());
+  const int data_action_dim = static_cast<int>(trajectories.front().actions.cols());
+  if (obs_dim == 0) obs_dim = data_obs_dim;
+  if (action_dim == 0) action_dim = data_action_dim;
+  if (obs_dim != data_obs_dim || action_dim != data_action_dim) {
+    throw std::invalid_argument(where + ": config expects obs_dim " + std::to_string(obs_dim) +
+                                " and action_dim " + std::to_string(action_dim) +
+                                ", the trajectories have " + std::to_string(data_obs_dim) +
+                                " and " + std::to_string(data_action_dim));
+  }
+}
+
 }  // namespace ddpm_policy

@@ -75,7 +75,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   RunOptions options;
   CLI::App* run_command = app.add_subcommand(
       "run",
-      "Run every unfinished stage (ppo, collect, filter, ddpm, eval, report); rerunning "
+      "Run every unfinished stage (ppo, collect, filter, bc, ddpm, eval, report); rerunning "
       "the same command resumes.");
   run_command
       ->add_option("--task", options.task, "feeding, drinking, bed_bathing or arm_manipulation")
@@ -89,7 +89,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   run_command->add_flag("--overwrite", options.overwrite,
                         "replace a run directory that holds a different config");
   run_command->add_option("--stop-after", options.stop_after,
-                          "stop once this stage is finished (ppo, collect, filter, ddpm, eval)");
+                          "stop once this stage is finished (ppo, collect, filter, bc, ddpm, eval)");
   run_command
       ->add_option("--reuse", options.reuse,
                    "copy the finished stages of another run whose config agrees with this one "

@@ -29,6 +29,7 @@ const std::vector<Stage>& stages() {
       {"ppo", run_ppo_stage, {kPpoCheckpoint}, {"task", "seed", "env", "ppo"}, {}},
       {"collect", run_collect_stage, {}, {"collect"}, {}},
       {"filter", run_filter_stage, {}, {"filter"}, {}},
+      {"bc", run_bc_stage, {}, {"bc"}, {}},  // before ddpm: ddpm ablations reuse it
       {"ddpm",
        run_ddpm_stage,
        {kDdpmCheckpoint, kDdpmLoss},

@@ -140,6 +140,21 @@ ddpm_policy::Config read_ddpm(YamlFields fields, const std::string& file) {
   return config;
 }
 
+ddpm_policy::MlpBcConfig read_bc(YamlFields fields, const std::string& file) {
+  ddpm_policy::MlpBcConfig config;
+  const std::vector<long long> hidden = fields.integers("hidden", 1, 1 << 16);
+  config.hidden.assign(hidden.begin(), hidden.end());
+  config.learning_rate = static_cast<float>(fields.number("learning_rate", 1e-12, 1e3));
+  config.weight_decay = static_cast<float>(fields.number("weight_decay", 0.0, 1e3));
+  config.batch_size = static_cast<int>(fields.integer("batch_size", 1, kMaxInt));
+  config.epochs = static_cast<int>(fields.integer("epochs", 1, kMaxInt));
+  fields.reject_unknown();
+  ddpm_policy::MlpBcConfig check = config;  // obs_dim and action_dim come from the dataset
+  check.obs_dim = check.action_dim = 1;
+  check.validate("config " + file + ": bc");
+  return config;
+}
+
 }  // namespace
 
 std::filesystem::path preset_path(const std::filesystem::path& config_dir, const std::string& task,
@@ -153,6 +168,7 @@ void set_seed(PipelineConfig& config, std::uint64_t seed) {
   config.seed = seed;
   config.ppo.seed = seed;
   config.ddpm.seed = seed + 1;
+  if (config.bc) config.bc->seed = seed + 2;
 }
 
 assistive_sim::EnvConfig env_config(const PipelineConfig& config) {
@@ -215,6 +231,7 @@ PipelineConfig load_pipeline_config(const std::filesystem::path& path) {
   config.filter.fill_with_best_returns = filter.boolean("fill_with_best_returns");
   filter.reject_unknown();
 
+  if (top.has("bc")) config.bc = read_bc(top.section("bc"), file);
   config.ddpm = read_ddpm(top.section("ddpm"), file);
 
   YamlFields eval = top.section("eval");
@@ -259,6 +276,17 @@ std::string to_yaml(const PipelineConfig& config) {
   out << YAML::Key << "fill_with_best_returns" << YAML::Value
       << config.filter.fill_with_best_returns;
   out << YAML::EndMap;
+  if (config.bc) {  // absent from configs without the baseline, whose hashes stay as they were
+    out << YAML::Key << "bc" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "hidden" << YAML::Value << YAML::Flow << config.bc->hidden;
+    out << YAML::Key << "learning_rate" << YAML::Value << YAML::Precision(9)
+        << config.bc->learning_rate;
+    out << YAML::Key << "weight_decay" << YAML::Value << YAML::Precision(9)
+        << config.bc->weight_decay;
+    out << YAML::Key << "batch_size" << YAML::Value << config.bc->batch_size;
+    out << YAML::Key << "epochs" << YAML::Value << config.bc->epochs;
+    out << YAML::EndMap;
+  }
   out << YAML::Key << "ddpm" << YAML::Value << YAML::BeginMap;
   ddpm_policy::visit_config_fields(config.ddpm, DdpmFieldWriter{out});
   out << YAML::EndMap;

@@ -6,25 +6,12 @@
 
 namespace distill_pipeline {
 
-namespace {
-
-ddpm_policy::RowMatrix rows(const std::vector<float>& values, std::size_t length,
-                            std::size_t width) {
-  return Eigen::Map<const ddpm_policy::RowMatrix>(values.data(), static_cast<Eigen::Index>(length),
-                                                  static_cast<Eigen::Index>(width));
-}
-
-}  // namespace
-
 std::vector<std::string> run_ddpm_stage(const StageContext& context) {
   const TrajectoryDataset successes =
       read_trajectory_dataset(context.run.path(run_files::kSuccesses));
   ddpm_policy::TrainRequest request;
   request.config = context.config.ddpm;  // obs_dim and action_dim 0: taken from the data
-  for (const ppo::Trajectory& t : successes.trajectories) {
-    request.trajectories.push_back(
-        {rows(t.observations, t.length(), t.obs_dim), rows(t.actions, t.length(), t.act_dim)});
-  }
+  request.trajectories = learner_trajectories(successes);
   request.output_dir = context.run.path(run_files::kDdpmDir).string();
   request.resume = true;
   request.stop_after_epoch = context.request.interrupt_ddpm_after_epoch;

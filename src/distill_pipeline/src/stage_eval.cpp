@@ -1,11 +1,12 @@
-// Stage eval: PPO (stochastic and deterministic) and the diffusion policy on the same
-// eval.episodes seeds, in parallel; one row per (policy, episode) in eval/episodes.csv. The
+// Stage eval: PPO (stochastic and deterministic), the diffusion policy and, when the config has
+// one, the MLP BC baseline on the same eval.episodes seeds, in parallel; one row per (policy, episode) in eval/episodes.csv. The
 // first success and the first failure of each policy are replayed from their seeds with a scene
 // recorder (eval/recordings/), for the report's contact sheets and `eval_render`.
 #include <algorithm>
 
 #include "ddpm_policy/checkpoint.hpp"
 #include "distill_pipeline/diffusion_eval_policy.hpp"
+#include "distill_pipeline/mlp_bc_eval_policy.hpp"
 #include "distill_pipeline/ppo_eval_policy.hpp"
 #include "distill_pipeline/progress.hpp"
 #include "distill_pipeline/stages.hpp"
@@ -76,7 +77,7 @@ std::vector<std::string> run_eval_stage(const StageContext& context) {
       return std::make_unique<PpoEvalPolicy>(ppo::Policy::load(ppo_path), mode);
     };
   };
-  const std::vector<eval::NamedPolicy> policies = {
+  std::vector<eval::NamedPolicy> policies = {
       {policy_names::kPpoStochastic, ppo_policy(ppo::ActionMode::kStochastic)},
       {policy_names::kPpoDeterministic, ppo_policy(ppo::ActionMode::kDeterministic)},
       {policy_names::kDiffusion, [ddpm_path, &config]() -> std::unique_ptr<eval::Policy> {
@@ -86,6 +87,13 @@ std::vector<std::string> run_eval_stage(const StageContext& context) {
          return std::make_unique<DiffusionEvalPolicy>(
              ddpm_policy::load_policy(ddpm_path, sampler));
        }}};
+  if (config.bc) {
+    const std::string bc_path = context.run.path(run_files::kBcPolicy).string();
+    policies.push_back({policy_names::kMlpBc, [bc_path]() -> std::unique_ptr<eval::Policy> {
+                          return std::make_unique<MlpBcEvalPolicy>(
+                              ddpm_policy::MlpBcPolicy::load(bc_path));
+                        }});
+  }
 
   eval::EvalRequest request;
   request.seeds = eval::consecutive_seeds(config.eval.first_seed, config.eval.episodes);

@@ -101,6 +101,22 @@ eval::Series ddpm_loss(const std::filesystem::path& path) {
   return series;
 }
 
+// The MLP BC training loss from bc/loss.csv (epoch,loss).
+eval::Series bc_loss(const std::filesystem::path& path) {
+  std::istringstream lines(read_text(path));
+  eval::Series series{"loss", {}, {}};
+  std::string line;
+  std::getline(lines, line);  // header
+  while (std::getline(lines, line)) {
+    double epoch = 0, loss = 0;
+    if (std::sscanf(line.c_str(), "%lf,%lf", &epoch, &loss) == 2) {
+      series.xs.push_back(epoch);
+      series.ys.push_back(loss);
+    }
+  }
+  return series;
+}
+
 void write_plot_if_points(const std::filesystem::path& path, const eval::LinePlot& plot) {
   for (const eval::Series& series : plot.series) {
     if (!series.xs.empty()) {
@@ -154,11 +170,14 @@ std::vector<std::string> write_report_files(const RunDirectory& run, const Pipel
   eval::BootstrapRequest bootstrap;
   bootstrap.resamples = config.eval.bootstrap_resamples;
   bootstrap.seed = config.seed;
-  eval::TaskResult task =
-      eval::task_result(display_name(config.task), evaluation,
-                        {{policy_names::kPpoStochastic, policy_names::kDiffusion},
-                         {policy_names::kPpoDeterministic, policy_names::kDiffusion}},
-                        bootstrap);
+  std::vector<std::pair<std::string, std::string>> pairs = {
+      {policy_names::kPpoStochastic, policy_names::kDiffusion},
+      {policy_names::kPpoDeterministic, policy_names::kDiffusion}};
+  const bool has_bc = std::any_of(
+      evaluation.policy_names.begin(), evaluation.policy_names.end(),
+      [](const std::string& name) { return name == policy_names::kMlpBc; });
+  if (has_bc) pairs.push_back({policy_names::kMlpBc, policy_names::kDiffusion});
+  eval::TaskResult task = eval::task_result(display_name(config.task), evaluation, pairs, bootstrap);
   task.reference = paper_figures(config.task);
 
   nlohmann::json filter;
@@ -197,7 +216,18 @@ std::vector<std::string> write_report_files(const RunDirectory& run, const Pipel
           std::to_string(config.eval.bootstrap_resamples) + " resamples, seed " +
           std::to_string(config.seed) + ").",
       "Config hash (SHA-256 of config.yaml): " + run.config_hash() + "."};
-
+  if (has_bc && config.bc) {
+    std::ostringstream note;
+    note << "MLP BC: the baseline without diffusion (robomimic's BC): the current observation "
+            "through a ReLU MLP [";
+    for (std::size_t i = 0; i < config.bc->hidden.size(); ++i) {
+      note << (i ? ", " : "") << config.bc->hidden[i];
+    }
+    note << "] and a tanh to the action, MSE, Adam lr " << config.bc->learning_rate << ", batch "
+         << config.bc->batch_size << ", " << config.bc->epochs
+         << " epochs, on the same trajectories as the diffusion policy.";
+    report.notes.insert(report.notes.end() - 2, note.str());
+  }
   std::vector<std::string> outputs = {kReportMarkdown, kReportJson};
   write_contact_sheets(run, report, outputs);
   eval::write_file_atomically(run.path(kReportMarkdown), eval::report_markdown(report));
@@ -218,6 +248,12 @@ std::vector<std::string> write_report_files(const RunDirectory& run, const Pipel
                                                         "optimiser steps",
                                                         "epsilon MSE",
                                                         {ddpm_loss(run.path(kDdpmLoss))}});
+  if (has_bc) {
+    write_plot_if_points(run.path("eval/bc_loss.svg"), {"MLP BC training loss",
+                                                        "epoch",
+                                                        "action MSE (normalised)",
+                                                        {bc_loss(run.path(kBcLoss))}});
+  }
   eval::BarPlot bars;
   bars.title = "Success rate, " + display_name(config.task) + " (Wilson 95 %)";
   bars.y_label = "success rate";

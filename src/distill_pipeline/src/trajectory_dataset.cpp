@@ -258,4 +258,18 @@ TrajectoryDataset read_trajectory_dataset(const std::filesystem::path& path) {
   return dataset;
 }
 
+std::vector<ddpm_policy::Trajectory> learner_trajectories(const TrajectoryDataset& dataset) {
+  const auto rows = [](const std::vector<float>& values, std::size_t length, std::size_t width) {
+    return ddpm_policy::RowMatrix(Eigen::Map<const ddpm_policy::RowMatrix>(
+        values.data(), static_cast<Eigen::Index>(length), static_cast<Eigen::Index>(width)));
+  };
+  std::vector<ddpm_policy::Trajectory> trajectories;
+  trajectories.reserve(dataset.trajectories.size());
+  for (const ppo::Trajectory& t : dataset.trajectories) {
+    trajectories.push_back(
+        {rows(t.observations, t.length(), t.obs_dim), rows(t.actions, t.length(), t.act_dim)});
+  }
+  return trajectories;
+}
+
 }  // namespace distill_pipeline

@@ -88,6 +88,32 @@ std::string YamlFields::text(const std::string& key) {
   return value.Scalar();
 }
 
+std::vector<long long> YamlFields::integers(const std::string& key, long long min, long long max) {
+  const YAML::Node value = require(key);
+  if (!value.IsSequence() || value.size() == 0) {
+    throw std::invalid_argument(where(key) + " must be a non-empty list of integers (got " +
+                                shown(value) + ")");
+  }
+  std::vector<long long> parsed;
+  for (const YAML::Node& item : value) {
+    long long number = 0;
+    if (!item.IsScalar() || !YAML::convert<long long>::decode(item, number) || number < min ||
+        number > max) {
+      throw std::invalid_argument(where(key) + " must be a list of integers in [" +
+                                  std::to_string(min) + ", " + std::to_string(max) + "] (got " +
+                                  shown(item) + " in the list)");
+    }
+    parsed.push_back(number);
+  }
+  return parsed;
+}
+
+bool YamlFields::has(const std::string& key) const {
+  const YAML::Node& mapping = node_;
+  const YAML::Node value = mapping[key];
+  return value.IsDefined() && !value.IsNull();
+}
+
 YamlFields YamlFields::section(const std::string& key) {
   const YAML::Node value = require(key);
   if (!value.IsMap()) {

@@ -43,6 +43,8 @@ TEST(PipelineConfig, EveryShippedPresetLoadsAndRoundTripsThroughItsCanonicalYaml
       EXPECT_EQ(config.preset, preset);
       EXPECT_EQ(config.ppo.seed, config.seed);
       EXPECT_EQ(config.ddpm.seed, config.seed + 1);
+      ASSERT_TRUE(config.bc.has_value()) << path;  // every preset trains the baseline
+      EXPECT_EQ(config.bc->seed, config.seed + 2);
       const std::string canonical = distill_pipeline::to_yaml(config);
       const auto copy = std::filesystem::temp_directory_path() /
                         ("dp_canonical_" + std::to_string(::getpid()) + ".yaml");
@@ -92,10 +94,31 @@ TEST(PipelineConfig, EveryShippedAblationLoadsAndKeepsTheEveningPresetsPpoAndEva
 
 TEST(PipelineConfig, SetSeedMovesEveryDerivedSeed) {
   distill_pipeline::PipelineConfig config;
+  config.bc.emplace();
   distill_pipeline::set_seed(config, 17);
   EXPECT_EQ(config.seed, 17u);
   EXPECT_EQ(config.ppo.seed, 17u);
   EXPECT_EQ(config.ddpm.seed, 18u);
+  EXPECT_EQ(config.bc->seed, 19u);
+}
+
+TEST(PipelineConfig, TheBcSectionIsReadAndAConfigWithoutItKeepsItsCanonicalYaml) {
+  const distill_pipeline::PipelineConfig tiny = distill_pipeline::load_pipeline_config(
+      distill_pipeline::preset_path(kConfigDir, "feeding", "tiny"));
+  ASSERT_TRUE(tiny.bc.has_value());
+  EXPECT_EQ(tiny.bc->hidden, (std::vector<int>{32, 32}));
+  EXPECT_EQ(tiny.bc->batch_size, 32);
+  EXPECT_EQ(tiny.bc->epochs, 2);
+  EXPECT_FLOAT_EQ(tiny.bc->learning_rate, 1e-4f);
+
+  // Run directories made before the baseline existed have no bc section: they still load, skip
+  // the stage, and their canonical YAML (and so their config hash) has no bc section either.
+  const auto path = edited_preset("\nbc:[^\n]*\n(  [^\n]*\n)*", "\n");
+  const distill_pipeline::PipelineConfig without = distill_pipeline::load_pipeline_config(path);
+  EXPECT_FALSE(without.bc.has_value());
+  EXPECT_THAT(distill_pipeline::to_yaml(without), testing::Not(testing::HasSubstr("bc:")));
+  EXPECT_THAT(distill_pipeline::to_yaml(tiny), testing::HasSubstr("bc:"));
+  std::filesystem::remove(path);
 }
 
 TEST(PipelineConfig, RejectsUnknownTasksAndPresets) {
@@ -135,6 +158,18 @@ TEST(PipelineConfig, NamesTheFileAndFieldOfEveryBadValue) {
   path = edited_preset("  clip_coef: 0.2", "  clip_coef: [1, 2]");
   EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
               fails_with(name(path) + "ppo.clip_coef"));
+  path = edited_preset("  hidden: \\[32, 32\\]", "  hidden: []");
+  EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
+              fails_with(name(path) + "bc.hidden must be a non-empty list of integers"));
+  path = edited_preset("  hidden: \\[32, 32\\]", "  hidden: [32, 0]");
+  EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
+              fails_with(name(path) + "bc.hidden must be a list of integers in [1, 65536] (got '0'"));
+  path = edited_preset("  hidden: \\[32, 32\\]", "  hidden: [32]\n  dropout: 0.1");
+  EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
+              fails_with(name(path) + "bc.dropout is not a known field"));
+  path = edited_preset("  epochs: 2( +# smoke test\n\nddpm:)", "  epochs: 0$1");
+  EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
+              fails_with(name(path) + "bc.epochs must be in [1, 2147483647] (got 0)"));
   path = edited_preset("task: feeding", "task: cooking");
   EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
               fails_with(name(path) + "task must be one of"));

@@ -48,7 +48,7 @@ TEST(PipelineEndToEnd, TinyPresetRunsEveryStageAndLeavesReportAndDatasets) {
   }
   for (const char* file :
        {files::kPpoPolicy, files::kPpoLog, files::kRollouts, files::kSuccesses,
-        files::kDdpmCheckpoint, files::kEpisodes, files::kReportMarkdown, files::kReportJson,
+        files::kBcPolicy, files::kBcLoss, files::kDdpmCheckpoint, files::kEpisodes, files::kReportMarkdown, files::kReportJson,
         "eval/success_rates.svg", "config.yaml", "manifest.json"}) {
     EXPECT_TRUE(std::filesystem::is_regular_file(out / file)) << file;
   }
@@ -70,18 +70,20 @@ TEST(PipelineEndToEnd, TinyPresetRunsEveryStageAndLeavesReportAndDatasets) {
 
   const nlohmann::json report = nlohmann::json::parse(read_file(out / files::kReportJson));
   const nlohmann::json& policies = report.at("tasks").at(0).at("policies");
-  ASSERT_EQ(policies.size(), 3u);
+  ASSERT_EQ(policies.size(), 4u);  // PPO stochastic, deterministic, diffusion, MLP BC
   for (const nlohmann::json& policy : policies) {
     EXPECT_EQ(policy.at("episodes"), request.config.eval.episodes);
   }
   EXPECT_THAT(read_file(out / files::kReportMarkdown), testing::HasSubstr("| Feeding |"));
+  EXPECT_THAT(read_file(out / files::kReportMarkdown),
+              testing::HasSubstr("McNemar p (MLP BC vs Diffusion)"));
 
   // The eval stage recorded a success or a failure of every policy, replayed exactly from their
   // seeds, and the report shows a contact sheet of each with six keyframes.
   EXPECT_THAT(log.str(), testing::Not(testing::HasSubstr("ended differently")));
   const nlohmann::json& figures = report.at("figures");
-  EXPECT_GE(figures.size(), 3u);
-  for (const char* slug : {"ppo-stochastic", "ppo-deterministic", "diffusion"}) {
+  EXPECT_GE(figures.size(), 4u);
+  for (const char* slug : {"ppo-stochastic", "ppo-deterministic", "diffusion", "mlp-bc"}) {
     EXPECT_THAT(figures.dump(), testing::HasSubstr("sheets/" + std::string(slug) + "_episode_"))
         << slug;
   }
@@ -148,11 +150,13 @@ TEST(PipelineEndToEnd, ResumingAfterInterruptionsGivesTheUninterruptedResults) {
             dataset_contents(reference / files::kSuccesses));
   EXPECT_EQ(read_file(resumed / files::kDdpmCheckpoint), read_file(reference / files::kDdpmCheckpoint));
   EXPECT_EQ(read_file(resumed / files::kDdpmLoss), read_file(reference / files::kDdpmLoss));
+  EXPECT_EQ(read_file(resumed / files::kBcPolicy), read_file(reference / files::kBcPolicy));
   const std::string resumed_csv = read_file(resumed / files::kEpisodes);
   const std::string reference_csv = read_file(reference / files::kEpisodes);
   for (const char* policy : {distill_pipeline::policy_names::kPpoStochastic,
                              distill_pipeline::policy_names::kPpoDeterministic,
-                             distill_pipeline::policy_names::kDiffusion}) {
+                             distill_pipeline::policy_names::kDiffusion,
+                             distill_pipeline::policy_names::kMlpBc}) {
     const std::string rows = rows_of(resumed_csv, policy);
     EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), request.config.eval.episodes) << policy;
     EXPECT_EQ(rows, rows_of(reference_csv, policy)) << policy;
@@ -172,7 +176,7 @@ TEST(PipelineEndToEnd, AnAblationOfTheDdpmSectionReusesPpoAndTheDataOfAnotherRun
   std::ostringstream log;
   request.log = &log;
   distill_pipeline::run_pipeline(request);
-  for (const char* stage : {"ppo", "collect", "filter"}) {
+  for (const char* stage : {"ppo", "collect", "filter", "bc"}) {
     EXPECT_THAT(log.str(), testing::HasSubstr("[" + std::string(stage) + "] reused from"));
   }
   EXPECT_THAT(log.str(), testing::HasSubstr("[ddpm] starting"));

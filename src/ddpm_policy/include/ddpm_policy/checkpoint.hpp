@@ -34,6 +34,10 @@ struct TrainingState {
   int64_t step = 0;                     ///< optimiser steps taken
 };
 
+/// Reads a safetensors file (nn_core's checks) whose metadata "format" is `format`. Throws
+/// std::invalid_argument starting with `path` otherwise.
+nn_core::Checkpoint load_safetensors_of_format(const std::string& path, const std::string& format);
+
 /// Writes `state` to `path` atomically (temp file + rename). Throws std::invalid_argument if
 /// model, ema_model or ema_state is missing.
 void save_checkpoint(const std::string& path, const TrainingState& state);

@@ -22,6 +22,9 @@
 #include "ddpm_policy/diffusion_transformer.hpp"
 #include "ddpm_policy/training.hpp"
 
+// ---- The baseline: behaviour cloning without diffusion ------------------------------------------
+#include "ddpm_policy/mlp_bc.hpp"
+
 // ---- Control ------------------------------------------------------------------------------------
 #include "ddpm_policy/diffusion_planner.hpp"
 #include "ddpm_policy/executor.hpp"

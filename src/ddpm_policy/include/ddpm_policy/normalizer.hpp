@@ -3,6 +3,7 @@
 #include <string>
 
 #include "ddpm_policy/matrix.hpp"
+#include "nn_core/state_dict.hpp"
 
 namespace ddpm_policy {
 
@@ -38,5 +39,14 @@ struct PolicyNormalizer {
   MinMaxNormalizer obs;
   MinMaxNormalizer action;
 };
+
+/// Stores `normalizer` in `tensors` as 1-d tensors "normalizer.{obs,action}.{scale,offset}", the
+/// names every checkpoint of this package uses.
+void put_normalizer_tensors(const PolicyNormalizer& normalizer, nn_core::StateDict& tensors);
+/// Reads what put_normalizer_tensors stored, for the given feature counts. Throws
+/// std::invalid_argument starting with `path` for a missing or mis-shaped tensor or invalid
+/// parameters.
+PolicyNormalizer read_normalizer_tensors(const nn_core::StateDict& tensors, int obs_dim,
+                                         int action_dim, const std::string& path);
 
 }  // namespace ddpm_policy

@@ -50,6 +50,13 @@ filter:                  # the successful subset D_succ
   min_trajectories: 100       # ablation
   fill_with_best_returns: false  # smoke tests only: fill up to min_trajectories with the best failures
 
+bc:                      # MLP behaviour-cloning baseline (ddpm_policy/mlp_bc.hpp); delete the section to skip it
+  hidden: [1024, 1024]        # robomimic BC actor_layer_dims
+  learning_rate: 0.0001       # robomimic BC (Adam)
+  weight_decay: 0.0           # robomimic BC
+  batch_size: 100             # robomimic BC
+  epochs: 100                 # CPU budget: about 60k steps on 1000 successes of ~60 steps
+
 ddpm:                    # ddpm_policy::Config (src/ddpm_policy/include/ddpm_policy/config.hpp)
   obs_steps: 2                # To (Diffusion Policy low-dim configs)
   horizon: 16                 # Tp (Diffusion Policy low-dim configs)

@@ -50,6 +50,13 @@ filter:                  # the successful subset D_succ
   min_trajectories: 10        # below this, fill (next field) rather than fail
   fill_with_best_returns: true  # a short PPO may not succeed; the report says how many were filled
 
+bc:                      # MLP behaviour-cloning baseline (ddpm_policy/mlp_bc.hpp); delete the section to skip it
+  hidden: [1024, 1024]        # robomimic BC actor_layer_dims
+  learning_rate: 0.0001       # robomimic BC (Adam)
+  weight_decay: 0.0           # robomimic BC
+  batch_size: 100             # robomimic BC
+  epochs: 100                 # quick budget: about 10k steps on 100 successes
+
 ddpm:                    # ddpm_policy::Config (src/ddpm_policy/include/ddpm_policy/config.hpp)
   obs_steps: 2                # To (Diffusion Policy low-dim configs)
   horizon: 16                 # Tp (Diffusion Policy low-dim configs)

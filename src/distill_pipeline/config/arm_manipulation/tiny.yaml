@@ -50,6 +50,13 @@ filter:                  # the successful subset D_succ
   min_trajectories: 2          # smoke test
   fill_with_best_returns: true # an untrained PPO rarely succeeds: fill with the best failures
 
+bc:                      # MLP behaviour-cloning baseline (ddpm_policy/mlp_bc.hpp); delete the section to skip it
+  hidden: [32, 32]            # smoke test
+  learning_rate: 0.0001       # robomimic BC (Adam)
+  weight_decay: 0.0           # robomimic BC
+  batch_size: 32              # smoke test
+  epochs: 2                   # smoke test
+
 ddpm:                    # ddpm_policy::Config (src/ddpm_policy/include/ddpm_policy/config.hpp)
   obs_steps: 2                 # To
   horizon: 8                   # Tp, small

@@ -1,6 +1,7 @@
 #pragma once
 // The paper's algorithm as stages over one run directory:
-//   ppo -> collect -> filter -> ddpm -> eval -> report
+//   ppo -> collect -> filter -> bc -> ddpm -> eval -> report
+// (bc, the MLP behaviour-cloning baseline, runs only when the config has a bc section)
 // Each finished stage is recorded in manifest.json with its outputs' checksums; rerunning the
 // same request skips finished stages, and an interrupted stage continues from its checkpoint.
 #include <cstdint>

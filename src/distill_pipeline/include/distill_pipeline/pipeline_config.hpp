@@ -3,11 +3,13 @@
 // run directory's config.yaml; the two share one format.
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "assistive_sim/env.hpp"
 #include "ddpm_policy/config.hpp"
+#include "ddpm_policy/mlp_bc.hpp"
 #include "ppo/config.hpp"
 #include "ppo/policy.hpp"
 
@@ -54,6 +56,10 @@ struct PipelineConfig {
   ppo::Config ppo;  // ppo.seed = seed, ppo.env = task (set here, not in the file)
   CollectConfig collect;
   FilterConfig filter;
+  // Stage bc: the MLP behaviour-cloning baseline on the same successes; absent (a config without
+  // a bc section, as runs made before it existed): not trained. obs_dim and action_dim come from
+  // the data; bc.seed = seed + 2.
+  std::optional<ddpm_policy::MlpBcConfig> bc;
   ddpm_policy::Config ddpm;  // obs_dim and action_dim come from the data; ddpm.seed = seed + 1
   EvalConfig eval;
 };

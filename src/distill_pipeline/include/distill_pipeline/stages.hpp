@@ -17,6 +17,8 @@ inline constexpr const char* kTrainingSuccesses = "ppo/training_successes.hdf5";
 inline constexpr const char* kRollouts = "data/rollouts.hdf5";    // every collected roll-out
 inline constexpr const char* kSuccesses = "data/successes.hdf5";  // D_succ, the ddpm input
 inline constexpr const char* kFilterSummary = "data/filter.json";
+inline constexpr const char* kBcPolicy = "bc/policy.safetensors";  // the MLP BC baseline
+inline constexpr const char* kBcLoss = "bc/loss.csv";              // epoch,loss
 inline constexpr const char* kDdpmDir = "ddpm";
 inline constexpr const char* kDdpmCheckpoint = "ddpm/checkpoint.safetensors";
 inline constexpr const char* kDdpmLoss = "ddpm/loss.csv";
@@ -30,6 +32,7 @@ namespace policy_names {
 inline constexpr const char* kPpoStochastic = "PPO stochastic";
 inline constexpr const char* kPpoDeterministic = "PPO deterministic";
 inline constexpr const char* kDiffusion = "Diffusion";
+inline constexpr const char* kMlpBc = "MLP BC";
 }  // namespace policy_names
 
 /// What every stage sees.
@@ -44,6 +47,7 @@ struct StageContext {
 std::vector<std::string> run_ppo_stage(const StageContext& context);
 std::vector<std::string> run_collect_stage(const StageContext& context);
 std::vector<std::string> run_filter_stage(const StageContext& context);
+std::vector<std::string> run_bc_stage(const StageContext& context);
 std::vector<std::string> run_ddpm_stage(const StageContext& context);
 std::vector<std::string> run_eval_stage(const StageContext& context);
 std::vector<std::string> run_report_stage(const StageContext& context);

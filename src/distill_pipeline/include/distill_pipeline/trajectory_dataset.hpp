@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "ddpm_policy/trajectory.hpp"
 #include "ppo/trajectory.hpp"
 
 namespace distill_pipeline {
@@ -29,5 +30,9 @@ void write_trajectory_dataset(const std::filesystem::path& path, const Trajector
 /// stored and come back empty / 0). Throws std::invalid_argument naming the file and the group,
 /// dataset or attribute that is missing or mis-shaped.
 TrajectoryDataset read_trajectory_dataset(const std::filesystem::path& path);
+
+/// The observations and actions of every trajectory as the offline learners (the diffusion
+/// policy, the MLP BC baseline) take them.
+std::vector<ddpm_policy::Trajectory> learner_trajectories(const TrajectoryDataset& dataset);
 
 }  // namespace distill_pipeline

@@ -5,6 +5,7 @@
 
 #include <set>
 #include <string>
+#include <vector>
 
 namespace distill_pipeline {
 
@@ -19,6 +20,10 @@ class YamlFields {
   double number(const std::string& key, double min, double max);
   bool boolean(const std::string& key);
   std::string text(const std::string& key);
+  /// A non-empty list of integers, each in [min, max].
+  std::vector<long long> integers(const std::string& key, long long min, long long max);
+  /// Whether `key` is present (for optional sections); does not count as reading it.
+  bool has(const std::string& key) const;
   /// The nested mapping `key`.
   YamlFields section(const std::string& key);
 

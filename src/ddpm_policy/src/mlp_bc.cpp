@@ -1,0 +1,285 @@
+#include "ddpm_policy/mlp_bc.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+
+#include "ddpm_policy/checkpoint.hpp"
+#include "ddpm_policy/random.hpp"
+#include "nn_core/adam.hpp"
+#include "nn_core/autograd.hpp"
+#include "nn_core/loss.hpp"
+#include "nn_core/safetensors.hpp"
+
+namespace ddpm_policy {
+namespace {
+
+constexpr const char* kFormat = "ddpm_policy.mlp_bc.v1";
+
+template <typename T>
+void require(bool ok, const std::string& where, const char* field, const std::string& expected,
+             const T& got) {
+  if (ok) return;
+  std::ostringstream message;
+  message << where << ": " << field << " must be " << expected << " (got " << got << ")";
+  throw std::invalid_argument(message.str());
+}
+
+std::string hidden_text(const std::vector<int>& hidden) {
+  std::string text;
+  for (const int width : hidden) text += (text.empty() ? "" : ",") + std::to_string(width);
+  return text;
+}
+
+std::string float_text(float value) {
+  std::ostringstream out;
+  out << std::setprecision(9) << value;
+  return out.str();
+}
+
+nn_core::Metadata config_metadata(const MlpBcConfig& config) {
+  return {{"config.obs_dim", std::to_string(config.obs_dim)},
+          {"config.action_dim", std::to_string(config.action_dim)},
+          {"config.hidden", hidden_text(config.hidden)},
+          {"config.learning_rate", float_text(config.learning_rate)},
+          {"config.weight_decay", float_text(config.weight_decay)},
+          {"config.batch_size", std::to_string(config.batch_size)},
+          {"config.epochs", std::to_string(config.epochs)},
+          {"config.seed", std::to_string(config.seed)}};
+}
+
+// Reads metadata entries of one checkpoint, naming the file and key in every error.
+class MetadataReader {
+ public:
+  MetadataReader(const nn_core::Metadata& metadata, std::string path)
+      : metadata_(metadata), path_(std::move(path)) {}
+
+  const std::string& text(const std::string& key) const {
+    const auto found = metadata_.find(key);
+    if (found == metadata_.end()) throw std::invalid_argument(path_ + ": missing metadata " + key);
+    return found->second;
+  }
+  long long integer(const std::string& key) const {
+    return parsed<long long>(key, [](const std::string& s, std::size_t* used) {
+      return std::stoll(s, used);
+    });
+  }
+  float number(const std::string& key) const {
+    return parsed<float>(key, [](const std::string& s, std::size_t* used) {
+      return std::stof(s, used);
+    });
+  }
+  std::vector<int> integers(const std::string& key) const {
+    std::vector<int> values;
+    std::istringstream items(text(key));
+    for (std::string item; std::getline(items, item, ',');) {
+      try {
+        std::size_t used = 0;
+        values.push_back(std::stoi(item, &used));
+        if (used == item.size()) continue;
+      } catch (const std::exception&) {
+      }
+      fail(key, "a comma-separated list of integers");
+    }
+    return values;
+  }
+
+ private:
+  template <class T, class Parse>
+  T parsed(const std::string& key, Parse parse) const {
+    const std::string& value = text(key);
+    try {
+      std::size_t used = 0;
+      const T result = parse(value, &used);
+      if (used == value.size()) return result;
+    } catch (const std::exception&) {
+    }
+    fail(key, "a number");
+  }
+  [[noreturn]] void fail(const std::string& key, const std::string& expected) const {
+    throw std::invalid_argument(path_ + ": metadata " + key + " must be " + expected + " (got '" +
+                                text(key) + "')");
+  }
+
+  const nn_core::Metadata& metadata_;
+  std::string path_;
+};
+
+MlpBcConfig config_from_metadata(const nn_core::Metadata& metadata, const std::string& path) {
+  const MetadataReader read(metadata, path);
+  MlpBcConfig config;
+  config.obs_dim = static_cast<int>(read.integer("config.obs_dim"));
+  config.action_dim = static_cast<int>(read.integer("config.action_dim"));
+  config.hidden = read.integers("config.hidden");
+  config.learning_rate = read.number("config.learning_rate");
+  config.weight_decay = read.number("config.weight_decay");
+  config.batch_size = static_cast<int>(read.integer("config.batch_size"));
+  config.epochs = static_cast<int>(read.integer("config.epochs"));
+  config.seed = static_cast<std::uint64_t>(read.integer("config.seed"));
+  config.validate(path);
+  return config;
+}
+
+nn_core::Tensor batch_tensor(const RowMatrix& rows) {
+  return nn_core::Tensor::from_vector(nn_core::Shape({rows.rows(), rows.cols()}),
+                                      std::vector<float>(rows.data(), rows.data() + rows.size()));
+}
+
+RowMatrix gathered(const RowMatrix& rows, const std::vector<int>& order, int begin, int end) {
+  RowMatrix batch(end - begin, rows.cols());
+  for (int i = begin; i < end; ++i) batch.row(i - begin) = rows.row(order[i]);
+  return batch;
+}
+
+MlpBcConfig config_for_data(MlpBcConfig config, const std::vector<Trajectory>& trajectories) {
+  take_dims_from_data(trajectories, config.obs_dim, config.action_dim, "train_mlp_bc");
+  config.validate("train_mlp_bc");
+  return config;
+}
+
+}  // namespace
+
+void MlpBcConfig::validate(const std::string& where) const {
+  require(obs_dim > 0, where, "obs_dim", "> 0", obs_dim);
+  require(action_dim > 0, where, "action_dim", "> 0", action_dim);
+  require(!hidden.empty(), where, "hidden", "at least one layer width", "[]");
+  for (const int width : hidden) {
+    require(width >= 1, where, "hidden", "widths >= 1", "[" + hidden_text(hidden) + "]");
+  }
+  require(learning_rate > 0.0f && std::isfinite(learning_rate), where, "learning_rate",
+          "finite and > 0", learning_rate);
+  require(weight_decay >= 0.0f && std::isfinite(weight_decay), where, "weight_decay",
+          "finite and >= 0", weight_decay);
+  require(batch_size >= 1, where, "batch_size", ">= 1", batch_size);
+  require(epochs >= 1, where, "epochs", ">= 1", epochs);
+}
+
+std::shared_ptr<nn_core::Sequential> make_mlp_bc_network(const MlpBcConfig& config,
+                                                         nn_core::Generator& generator) {
+  nn_core::MlpOptions options;
+  options.in_features = config.obs_dim;
+  options.hidden.assign(config.hidden.begin(), config.hidden.end());
+  options.out_features = config.action_dim;
+  options.activation = nn_core::Activation::kReLU;
+  std::shared_ptr<nn_core::Sequential> network = nn_core::make_mlp(options, generator);
+  network->push_back(std::make_shared<nn_core::Tanh>());  // robomimic ActorNetwork: tanh output
+  return network;
+}
+
+MlpBcPolicy::MlpBcPolicy(MlpBcConfig config, PolicyNormalizer normalizer,
+                         std::shared_ptr<nn_core::Sequential> network)
+    : config_(std::move(config)), normalizer_(std::move(normalizer)), network_(std::move(network)) {
+  if (!network_ || normalizer_.obs.dim() != config_.obs_dim ||
+      normalizer_.action.dim() != config_.action_dim) {
+    throw std::invalid_argument("MlpBcPolicy: normaliser sizes (" +
+                                std::to_string(normalizer_.obs.dim()) + ", " +
+                                std::to_string(normalizer_.action.dim()) +
+                                ") differ from the config's (" + std::to_string(config_.obs_dim) +
+                                ", " + std::to_string(config_.action_dim) + ")");
+  }
+  network_->eval();
+}
+
+Eigen::VectorXf MlpBcPolicy::act(const Eigen::VectorXf& observation) const {
+  if (observation.size() != config_.obs_dim || !observation.allFinite()) {
+    throw std::invalid_argument("MlpBcPolicy::act: the observation must have " +
+                                std::to_string(config_.obs_dim) +
+                                " finite entries (got " + std::to_string(observation.size()) +
+                                (observation.allFinite() ? ")" : ", not all finite)"));
+  }
+  const nn_core::NoGradGuard no_grad;
+  const RowMatrix normalized = normalizer_.obs.normalize(observation.transpose());
+  const nn_core::Tensor output = network_->forward(batch_tensor(normalized));
+  const RowMatrix action = normalizer_.action.unnormalize(
+      Eigen::Map<const RowMatrix>(output.data(), 1, config_.action_dim));
+  return action.row(0).transpose();
+}
+
+void MlpBcPolicy::save(const std::string& path) const {
+  nn_core::Checkpoint file;
+  for (const auto& [name, tensor] : network_->state_dict()) file.tensors["model." + name] = tensor;
+  put_normalizer_tensors(normalizer_, file.tensors);
+  file.metadata = config_metadata(config_);
+  file.metadata["format"] = kFormat;
+  nn_core::save_safetensors(path, file);
+}
+
+MlpBcPolicy MlpBcPolicy::load(const std::string& path) {
+  const nn_core::Checkpoint file = load_safetensors_of_format(path, kFormat);
+  const MlpBcConfig config = config_from_metadata(file.metadata, path);
+  PolicyNormalizer normalizer =
+      read_normalizer_tensors(file.tensors, config.obs_dim, config.action_dim, path);
+  nn_core::Generator unused_init(0);
+  std::shared_ptr<nn_core::Sequential> network = make_mlp_bc_network(config, unused_init);
+  nn_core::StateDict weights;
+  for (const auto& [name, tensor] : file.tensors) {
+    if (name.compare(0, 6, "model.") == 0) weights[name.substr(6)] = tensor;
+  }
+  try {
+    network->load_state_dict(weights);
+  } catch (const std::invalid_argument& error) {
+    throw std::invalid_argument(path + ": model.* weights: " + error.what());
+  }
+  return MlpBcPolicy(config, std::move(normalizer), std::move(network));
+}
+
+MlpBcTrainResult train_mlp_bc(const MlpBcTrainRequest& request) {
+  const MlpBcConfig config = config_for_data(request.config, request.trajectories);
+  const RowMatrix raw_obs = stack_observations(request.trajectories);
+  const RowMatrix raw_actions = stack_actions(request.trajectories);
+  PolicyNormalizer normalizer{MinMaxNormalizer::fit(raw_obs), MinMaxNormalizer::fit(raw_actions)};
+  const RowMatrix obs = normalizer.obs.normalize(raw_obs);
+  const RowMatrix actions = normalizer.action.normalize(raw_actions);
+
+  nn_core::Generator init(config.seed);
+  std::shared_ptr<nn_core::Sequential> network = make_mlp_bc_network(config, init);
+  nn_core::AdamOptions adam;
+  adam.lr = config.learning_rate;
+  adam.weight_decay = config.weight_decay;
+  nn_core::Adam optimizer(network->parameters(), adam);
+
+  const int samples = static_cast<int>(obs.rows());
+  const int batches = (samples + config.batch_size - 1) / config.batch_size;
+  std::vector<float> epoch_losses;
+  const auto start = std::chrono::steady_clock::now();
+  network->train();
+  for (int epoch = 0; epoch < config.epochs; ++epoch) {
+    Rng rng = epoch_generator(config.seed, epoch);
+    const std::vector<int> order = shuffled_indices(samples, rng);
+    double loss_sum = 0.0;
+    for (int b = 0; b < batches; ++b) {
+      const int begin = b * config.batch_size;
+      const int end = std::min(begin + config.batch_size, samples);
+      const nn_core::Tensor predicted =
+          network->forward(batch_tensor(gathered(obs, order, begin, end)));
+      const nn_core::Tensor loss =
+          nn_core::mse_loss(predicted, batch_tensor(gathered(actions, order, begin, end)));
+      optimizer.zero_grad();
+      loss.backward();
+      optimizer.step();
+      loss_sum += loss.item();
+    }
+    const float epoch_loss = static_cast<float>(loss_sum / batches);
+    if (!std::isfinite(epoch_loss)) {
+      throw std::runtime_error("train_mlp_bc: non-finite loss in epoch " +
+                               std::to_string(epoch + 1));
+    }
+    epoch_losses.push_back(epoch_loss);
+    if (request.progress != nullptr) {
+      const double elapsed =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      *request.progress << "bc epoch " << epoch + 1 << "/" << config.epochs << " loss "
+                        << epoch_loss << " " << std::fixed << std::setprecision(1) << elapsed
+                        << " s ETA " << elapsed / (epoch + 1) * (config.epochs - epoch - 1)
+                        << " s" << std::defaultfloat << std::setprecision(6) << std::endl;
+    }
+  }
+  return {MlpBcPolicy(config, std::move(normalizer), std::move(network)),
+          std::move(epoch_losses)};
+}
+
+}  // namespace ddpm_policy
