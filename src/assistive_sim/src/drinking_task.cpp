@@ -173,6 +173,7 @@ void DrinkingTask::build_scene(std::mt19937_64& rng) {
   request.position_tolerance = c.ik_position_tolerance;
   request.orientation_tolerance = c.ik_orientation_tolerance;
   request.max_attempts = c.ik_max_attempts;
+  request.random_first_attempt = true;  // the arm's redundancy varies as with random rest poses
   request.seed = rng();
   const std::vector<const FclBody*> obstacles = {&human_colliders.fcl, &wheelchair_fcl_};
   request.accept = [this, &rig, &obstacles](const Eigen::VectorXd& robot_q) {

@@ -6,6 +6,7 @@
 #include "assistive_sim/env.hpp"
 #include "assistive_sim/feeding_task.hpp"
 #include "assistive_sim/scripted_feeding_controller.hpp"
+#include "arm_configurations.hpp"
 #include "assistive_sim/vector_env.hpp"
 
 namespace assistive_sim {
@@ -55,15 +56,7 @@ TEST_F(FeedingTaskTest, StartPosesHoldTheSpoonAtTheTargetWithArmConfigurationsTh
     arms.push_back(obs.segment<7>(10));
   }
   // ik_random_restarts' random rest poses: the redundant arm is not in one configuration.
-  int distinct_pairs = 0;
-  for (std::size_t a = 0; a < arms.size(); ++a) {
-    for (std::size_t b = a + 1; b < arms.size(); ++b) {
-      Eigen::VectorXd difference(7);
-      for (int j = 0; j < 7; ++j) difference[j] = std::remainder(arms[a][j] - arms[b][j], 2 * M_PI);
-      distinct_pairs += difference.norm() > 0.3;
-    }
-  }
-  EXPECT_GE(distinct_pairs, 20);  // of 28
+  EXPECT_GE(test::distinct_configuration_pairs(arms), 20);  // of 28
 }
 
 TEST_F(FeedingTaskTest, RewardIsTheSumOfItsTermsAndMatchesHandComputedTerms) {
