@@ -238,6 +238,15 @@ MultiBodyInstance& BedBathingTask::robot() {
   return *scene_->robot;
 }
 
+void BedBathingTask::place_targets() {
+  const HumanRig& rig = assets_->humans.rigs[sex_];
+  targets_.resize(rig.body.bathing_targets.size());
+  for (std::size_t t = 0; t < targets_.size(); ++t) {
+    const human_model::TargetPoint& target = rig.body.bathing_targets[t];
+    targets_[t] = settled_.link_poses[rig.description_link(target.link)] * target.position;
+  }
+}
+
 Eigen::Vector3d BedBathingTask::landmark(human_model::Landmark landmark) const {
   if (!scene_) throw std::logic_error("BedBathingTask: reset() first");
   return assets_->humans.rigs[sex_].landmark(landmark, settled_.link_poses);
@@ -284,12 +293,17 @@ void BedBathingTask::reset(std::uint64_t seed, Eigen::VectorXd& observation) {
   for (int i = 0; i < human_model::kNumJoints; ++i) description_q[rig.joint_of[i]] = pose.q[i];
   settle_supine_human(*assets_->furniture, furniture_shapes_, c.bed, rig.description,
                       *human_com_shapes_[sex_], pose.base.transform(), description_q, settled_);
+  pose_.base.position = settled_.base.translation();
+  pose_.base.orientation = Eigen::Quaterniond(settled_.base.linear());
+  for (int i = 0; i < human_model::kNumJoints; ++i) pose_.q[i] = settled_.q[rig.joint_of[i]];
+  tremor_ = TremorMotion(EpisodeImpairment{impairment_, limits}, pose_, c.gains.arm_kp, 1);
+  iteration_ = 0;
+  // A trembling person is posed from its joint angles from now on; posing the settled ones
+  // once here keeps the body still when the arm starts to move (Bullet's float link poses
+  // differ from them by about 0.1 mm).
+  if (tremor_.active()) rig.link_poses(pose_, settled_.link_poses);
   colliders.fcl.set_link_poses(settled_.link_poses);
-  targets_.resize(rig.body.bathing_targets.size());
-  for (std::size_t t = 0; t < targets_.size(); ++t) {
-    const human_model::TargetPoint& target = rig.body.bathing_targets[t];
-    targets_[t] = settled_.link_poses[rig.description_link(target.link)] * target.position;
-  }
+  place_targets();
   cleaned_.assign(targets_.size(), false);
   cleaned_count_ = 0;
 
@@ -351,7 +365,16 @@ double BedBathingTask::step(const Eigen::VectorXd& action, Eigen::VectorXd& obse
   MultiBodyInstance& robot = *scene_->robot;
   const RobotRig& rig = assets_->robot;
   apply_arm_action(rig, robot, action, c.gains, arm_target_);
-  for (int s = 0; s < c.gains.frame_skip; ++s) world.step();
+  tremor_.set_targets(++iteration_);
+  const HumanRig& human_rig = assets_->humans.rigs[sex_];
+  for (int s = 0; s < c.gains.frame_skip; ++s) {
+    move_trembling_person(tremor_, human_rig, pose_, settled_.link_poses, *scene_->human);
+    world.step();
+  }
+  if (tremor_.active()) {  // env.py update_targets: the targets follow the arm
+    human_colliders_[sex_]->fcl.set_link_poses(settled_.link_poses);
+    place_targets();
+  }
 
   // Forces (bed_bathing.py): the wiper and the arm on the person; the wiper with anything.
   BedBathingMeasures measures;

@@ -238,6 +238,56 @@ TEST_F(BedBathingTaskTest, EpisodesAreBitwiseReproducibleFromTheSeed) {
   EXPECT_NE(a, other);
 }
 
+TEST(BedBathingImpairment, TremorShakesTheRightArmAndItsTargetsOtherKindsKeepThemStill) {
+  for (human_model::ImpairmentKind kind :
+       {human_model::ImpairmentKind::kTremor, human_model::ImpairmentKind::kNone}) {
+    BedBathingConfig config;
+    config.impairments = {kind};
+    const auto assets = BedBathingAssets::load(config);
+    BedBathingTask task(assets), twin(assets);
+    Eigen::VectorXd obs, twin_obs;
+    task.reset(1003, obs);
+    twin.reset(1003, twin_obs);
+    ASSERT_EQ(task.impairment().kind, kind);
+    const std::vector<Eigen::Vector3d> targets_at_reset = task.targets();
+    const Eigen::Vector3d chest_side = task.landmark(Landmark::kRightShoulder);
+    const Eigen::Vector3d waist = task.landmark(Landmark::kWaist);
+    const Eigen::Vector3d stomach = task.landmark(Landmark::kStomach);
+    StepInfo info;
+    std::vector<Eigen::Vector3d> wrist_moves;
+    for (int s = 0; s < 4; ++s) {
+      const Eigen::Vector3d wrist = task.landmark(Landmark::kRightWrist);
+      task.step(Eigen::VectorXd::Zero(7), obs, info);
+      twin.step(Eigen::VectorXd::Zero(7), twin_obs, info);
+      ASSERT_EQ(obs, twin_obs) << "bitwise deterministic, step " << s;
+      wrist_moves.push_back(task.landmark(Landmark::kRightWrist) - wrist);
+      // The observation's wrist is the moved wrist.
+      EXPECT_LT((obs.segment<3>(O::kWrist) -
+                 task.base_placement().base.inverse() * task.landmark(Landmark::kRightWrist))
+                    .norm(),
+                1e-9);
+    }
+    if (kind == human_model::ImpairmentKind::kTremor) {
+      // A square wave: the wrist swings one way, then back.
+      for (const Eigen::Vector3d& move : wrist_moves) EXPECT_GT(move.norm(), 1e-3);
+      EXPECT_LT(wrist_moves[1].dot(wrist_moves[2]), 0.0);
+      double target_motion = 0.0;
+      for (std::size_t t = 0; t < targets_at_reset.size(); ++t) {
+        target_motion = std::max(target_motion, (task.targets()[t] - targets_at_reset[t]).norm());
+      }
+      EXPECT_GT(target_motion, 1e-3);  // the targets are carried with the arm
+    } else {
+      EXPECT_EQ(task.targets(), targets_at_reset);
+      for (const Eigen::Vector3d& move : wrist_moves) EXPECT_EQ(move.norm(), 0.0);
+    }
+    // The body itself does not move (posing the arm's chain from the settled joint angles
+    // reproduces the settled body); the pectoral joints (0-2) move the shoulder a little.
+    EXPECT_LT((task.landmark(Landmark::kWaist) - waist).norm(), 1e-9);
+    EXPECT_LT((task.landmark(Landmark::kStomach) - stomach).norm(), 1e-9);
+    EXPECT_LT((task.landmark(Landmark::kRightShoulder) - chest_side).norm(), 0.05);
+  }
+}
+
 TEST(BedBathingRegistry, TheTaskIsRegisteredUnderItsName) {
   const std::unique_ptr<Task> task = task_factory("bed_bathing")();
   EXPECT_EQ(task->name(), "bed_bathing");

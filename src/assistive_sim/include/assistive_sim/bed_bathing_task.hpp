@@ -11,6 +11,7 @@
 #include "assistive_sim/bed_scene.hpp"
 #include "assistive_sim/human_preferences.hpp"
 #include "assistive_sim/human_rig.hpp"
+#include "assistive_sim/impairment.hpp"
 #include "assistive_sim/robot_rig.hpp"
 #include "assistive_sim/task.hpp"
 
@@ -26,7 +27,9 @@ struct BedBathingConfig {
   double start_jitter = 0.05;                      // m, U(+-) per axis
   int base_candidates = 50;
   // Impairment 'random': none, limits, weakness or tremor. Limits scale the joint limits of the
-  // pose; weakness changes nothing here; a drawn tremor is not simulated yet (README).
+  // pose; weakness changes nothing here; a tremor shakes the right arm (joints 0-9) by
+  // U(+-10 deg) about its settled pose, moved kinematically by the motor's unloaded response
+  // (kp of `gains`, as bed_bathing.py's kp 0.05; impairment.hpp).
   std::vector<human_model::ImpairmentKind> impairments = {
       human_model::ImpairmentKind::kNone, human_model::ImpairmentKind::kLimits,
       human_model::ImpairmentKind::kWeakness, human_model::ImpairmentKind::kTremor};
@@ -142,6 +145,7 @@ class BedBathingTask final : public Task {
   struct Scene;
   enum Entity { kRobot = 0, kTool, kHuman, kFurniture, kGround };
   void observe(Eigen::VectorXd& observation);
+  void place_targets();  // the bathing targets on the person's current link poses
 
   std::shared_ptr<const BedBathingAssets> assets_;
   BulletShapes robot_shapes_;
@@ -156,8 +160,11 @@ class BedBathingTask final : public Task {
   int sex_ = 0;
   human_model::Impairment impairment_;
   BasePlacementResult base_;
-  SettledHuman settled_;
-  std::vector<Eigen::Vector3d> targets_;  // world; the frozen arm does not move
+  SettledHuman settled_;  // link_poses: the person's current pose (the arm moves under a tremor)
+  human_model::Configuration pose_;  // the settled pose, its right arm moved by the tremor
+  TremorMotion tremor_;
+  long iteration_ = 0;                    // control steps since reset (the tremor's clock)
+  std::vector<Eigen::Vector3d> targets_;  // world; they move with the arm
   std::vector<bool> cleaned_;
   int cleaned_count_ = 0;
   double tool_total_force_ = 0.0;

@@ -65,8 +65,8 @@ class TremorMotion {
   bool active_ = false;
 };
 
-/// One World::step of the tremor on a static person (Feeding, Drinking): advances `pose`,
-/// recomputes `link_poses` and moves the colliders of `body` there. No-op unless active.
+/// One World::step of the tremor on a static person (Feeding, Drinking, Bed Bathing): advances
+/// `pose`, recomputes `link_poses` and moves the colliders of `body` there. No-op unless active.
 void move_trembling_person(const TremorMotion& tremor, const HumanRig& rig,
                            human_model::Configuration& pose,
                            std::vector<Eigen::Isometry3d>& link_poses, StaticBody& body);
