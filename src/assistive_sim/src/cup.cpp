@@ -1,8 +1,8 @@
 #include "assistive_sim/cup.hpp"
 
 #include <cmath>
-#include <string>
-#include <vector>
+
+#include "assistive_sim/props.hpp"
 
 namespace assistive_sim::cup {
 namespace {
@@ -45,24 +45,12 @@ LinkDescription link() {
   floor.translation() = Eigen::Vector3d(0, 0, -0.5 * kFloorThickness);
   cup.collision.push_back(
       Shape::cylinder(kBottomRadius + kWallThickness, kFloorThickness, k * floor));
-  for (int s = 0; s < kSegments; ++s) {
-    std::vector<Eigen::Vector3d> points;
-    for (int edge = 0; edge < 2; ++edge) {
-      const double angle = 2 * M_PI * (s + edge) / kSegments;
-      const Eigen::Vector3d radial(std::cos(angle), std::sin(angle), 0);
-      for (double z : {-kFloorThickness, height}) {
-        const double inner =
-            kBottomRadius + (kTopRadius - kBottomRadius) * std::max(z, 0.0) / height;
-        for (double r : {inner, inner + kWallThickness}) {
-          points.push_back(r * radial + Eigen::Vector3d(0, 0, z));
-        }
-      }
-    }
-    cup.collision.push_back(
-        Shape::convex_hull(std::make_shared<const ConvexHull>(
-                               make_convex_hull(points, "cup wall segment " + std::to_string(s))),
-                           k));
-  }
+  // The walls: the 16-gon frustum inscribed in the inner radii, as leaning boxes (exact
+  // sphere-box contacts for the water, and far cheaper than hulls through GJK).
+  const double inscribed = std::cos(M_PI / kSegments);
+  const double lean = std::atan((kTopRadius - kBottomRadius) * inscribed / height);
+  props::add_polygon_walls(kSegments, kBottomRadius * inscribed, height, kWallThickness, lean,
+                           M_PI / kSegments, k, cup.collision);
   // Centre of mass half way up the axis; inertia of a thin-walled cylinder of the mean radius.
   cup.com_frame = Eigen::Isometry3d::Identity();
   cup.com_frame.translation() = bottom + 0.5 * height * axis;

@@ -41,18 +41,6 @@ void add_leaning_panel(double inner_distance, double side, double height, double
                               frame * at(around * centre, around * tilt)));
 }
 
-/// Eight wall panels around a regular octagon of inner apothem `apothem` at the floor (z = 0 of
-/// `frame`), leaning outward by `lean` rad from the vertical, `height` high.
-void add_octagon_walls(double apothem, double height, double thickness, double lean,
-                       const Eigen::Isometry3d& frame, std::vector<Shape>& shapes) {
-  const double top_apothem = apothem + height * std::tan(lean);
-  const double side = 2.0 * (top_apothem + thickness) * std::tan(M_PI / 8.0);
-  for (int k = 0; k < 8; ++k) {
-    add_leaning_panel(0.5 * (apothem + top_apothem), side, height, thickness, lean, k * M_PI / 4.0,
-                      frame, shapes);
-  }
-}
-
 /// Four wall panels around a rectangle of inner half-sizes `half` (x, y) at the floor (z = 0 of
 /// `frame`), leaning outward by `lean` rad from the vertical, `height` high. Each panel runs past
 /// the corners to its neighbours' outer faces, so the corners are closed.
@@ -74,6 +62,17 @@ LinkDescription static_link(const std::string& name) {
 }
 
 }  // namespace
+
+void add_polygon_walls(int sides, double apothem, double height, double thickness, double lean,
+                       double first_azimuth, const Eigen::Isometry3d& frame,
+                       std::vector<Shape>& shapes) {
+  const double top_apothem = apothem + height * std::tan(lean);
+  const double side = 2.0 * (top_apothem + thickness) * std::tan(M_PI / sides);
+  for (int k = 0; k < sides; ++k) {
+    add_leaning_panel(0.5 * (apothem + top_apothem), side, height, thickness, lean,
+                      first_azimuth + k * (2.0 * M_PI / sides), frame, shapes);
+  }
+}
 
 BodyDescription single_link_body(const std::string& name, LinkDescription link) {
   BodyDescription body;
@@ -113,7 +112,7 @@ BodyDescription bowl() {
   link.com_frame = at(0, 0, 0.01);
   link.principal_inertia = box_inertia(link.mass, Eigen::Vector3d(0.12, 0.12, 0.04));
   link.collision.push_back(Shape::cylinder(0.05, 0.01, at(0, 0, 0.005)));
-  add_octagon_walls(0.05, 0.04, 0.004, 0.3, at(0, 0, 0), link.collision);
+  add_polygon_walls(8, 0.05, 0.04, 0.004, 0.3, 0.0, at(0, 0, 0), link.collision);
   return single_link_body("bowl", std::move(link));
 }
 

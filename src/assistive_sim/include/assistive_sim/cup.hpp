@@ -17,9 +17,10 @@ Eigen::Vector3d bottom_centre_in_tool();
 constexpr double kPredicateRadius = 0.05;  // m, util.points_in_cylinder radius of drinking.py
 
 /// The cup, 1 kg (drinking.py tool mass), in the tool frame: a 10 mm floor disc whose top is the
-/// bottom centre, and 16 wall segments (convex hulls, 5 mm thick) from the floor to the top
-/// centre's height, the inner radius growing from 0.03 m at the floor to 0.04 m at the rim (the
-/// plastic coffee cup at scale 0.045 is about 8 cm across and 12.5 cm high).
+/// bottom centre, and 16 wall panels (boxes, 5 mm thick, props::add_polygon_walls) from the floor
+/// to the top centre's height: a 16-gon frustum inscribed in an inner radius growing from 0.03 m
+/// at the floor to 0.04 m at the rim (the plastic coffee cup at scale 0.045 is about 8 cm across
+/// and 12.5 cm high).
 LinkDescription link();
 
 /// True when `point` lies in the cylinder of `radius` between `bottom` and `top`

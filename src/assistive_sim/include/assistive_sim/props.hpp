@@ -15,6 +15,14 @@ BodyDescription wheelchair();
 /// floor).
 BodyDescription table();
 
+/// `sides` wall panels (boxes, so a particle meets them through Bullet's exact sphere-box contact)
+/// around a regular polygon of inner apothem `apothem` at the floor (z = 0 of `frame`), leaning
+/// outward by `lean` rad from the vertical, `height` high, `thickness` thick; panel k faces
+/// azimuth first_azimuth + k 2 pi / sides and runs on to its neighbours' outer faces.
+void add_polygon_walls(int sides, double apothem, double height, double thickness, double lean,
+                       double first_azimuth, const Eigen::Isometry3d& frame,
+                       std::vector<Shape>& shapes);
+
 /// Soup bowl: floor disk r 0.05 m and eight wall panels (height 0.04 m, leaning out 0.3 rad),
 /// 0.1 kg, origin at the bottom centre.
 BodyDescription bowl();
