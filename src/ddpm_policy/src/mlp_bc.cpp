@@ -14,20 +14,14 @@
 #include "nn_core/autograd.hpp"
 #include "nn_core/loss.hpp"
 #include "nn_core/safetensors.hpp"
+#include "require_field.hpp"
 
 namespace ddpm_policy {
 namespace {
 
-constexpr const char* kFormat = "ddpm_policy.mlp_bc.v1";
+using detail::require_field;
 
-template <typename T>
-void require(bool ok, const std::string& where, const char* field, const std::string& expected,
-             const T& got) {
-  if (ok) return;
-  std::ostringstream message;
-  message << where << ": " << field << " must be " << expected << " (got " << got << ")";
-  throw std::invalid_argument(message.str());
-}
+constexpr const char* kFormat = "ddpm_policy.mlp_bc.v1";
 
 std::string hidden_text(const std::vector<int>& hidden) {
   std::string text;
@@ -64,14 +58,12 @@ class MetadataReader {
     return found->second;
   }
   long long integer(const std::string& key) const {
-    return parsed<long long>(key, [](const std::string& s, std::size_t* used) {
-      return std::stoll(s, used);
-    });
+    return parsed<long long>(
+        key, [](const std::string& s, std::size_t* used) { return std::stoll(s, used); });
   }
   float number(const std::string& key) const {
-    return parsed<float>(key, [](const std::string& s, std::size_t* used) {
-      return std::stof(s, used);
-    });
+    return parsed<float>(
+        key, [](const std::string& s, std::size_t* used) { return std::stof(s, used); });
   }
   std::vector<int> integers(const std::string& key) const {
     std::vector<int> values;
@@ -144,18 +136,18 @@ MlpBcConfig config_for_data(MlpBcConfig config, const std::vector<Trajectory>& t
 }  // namespace
 
 void MlpBcConfig::validate(const std::string& where) const {
-  require(obs_dim > 0, where, "obs_dim", "> 0", obs_dim);
-  require(action_dim > 0, where, "action_dim", "> 0", action_dim);
-  require(!hidden.empty(), where, "hidden", "at least one layer width", "[]");
+  require_field(obs_dim > 0, where, "obs_dim", "> 0", obs_dim);
+  require_field(action_dim > 0, where, "action_dim", "> 0", action_dim);
+  require_field(!hidden.empty(), where, "hidden", "at least one layer width", "[]");
   for (const int width : hidden) {
-    require(width >= 1, where, "hidden", "widths >= 1", "[" + hidden_text(hidden) + "]");
+    require_field(width >= 1, where, "hidden", "widths >= 1", "[" + hidden_text(hidden) + "]");
   }
-  require(learning_rate > 0.0f && std::isfinite(learning_rate), where, "learning_rate",
-          "finite and > 0", learning_rate);
-  require(weight_decay >= 0.0f && std::isfinite(weight_decay), where, "weight_decay",
-          "finite and >= 0", weight_decay);
-  require(batch_size >= 1, where, "batch_size", ">= 1", batch_size);
-  require(epochs >= 1, where, "epochs", ">= 1", epochs);
+  require_field(learning_rate > 0.0f && std::isfinite(learning_rate), where, "learning_rate",
+                "finite and > 0", learning_rate);
+  require_field(weight_decay >= 0.0f && std::isfinite(weight_decay), where, "weight_decay",
+                "finite and >= 0", weight_decay);
+  require_field(batch_size >= 1, where, "batch_size", ">= 1", batch_size);
+  require_field(epochs >= 1, where, "epochs", ">= 1", epochs);
 }
 
 std::shared_ptr<nn_core::Sequential> make_mlp_bc_network(const MlpBcConfig& config,
@@ -175,11 +167,10 @@ MlpBcPolicy::MlpBcPolicy(MlpBcConfig config, PolicyNormalizer normalizer,
     : config_(std::move(config)), normalizer_(std::move(normalizer)), network_(std::move(network)) {
   if (!network_ || normalizer_.obs.dim() != config_.obs_dim ||
       normalizer_.action.dim() != config_.action_dim) {
-    throw std::invalid_argument("MlpBcPolicy: normaliser sizes (" +
-                                std::to_string(normalizer_.obs.dim()) + ", " +
-                                std::to_string(normalizer_.action.dim()) +
-                                ") differ from the config's (" + std::to_string(config_.obs_dim) +
-                                ", " + std::to_string(config_.action_dim) + ")");
+    throw std::invalid_argument(
+        "MlpBcPolicy: normaliser sizes (" + std::to_string(normalizer_.obs.dim()) + ", " +
+        std::to_string(normalizer_.action.dim()) + ") differ from the config's (" +
+        std::to_string(config_.obs_dim) + ", " + std::to_string(config_.action_dim) + ")");
   }
   network_->eval();
 }
@@ -187,8 +178,8 @@ MlpBcPolicy::MlpBcPolicy(MlpBcConfig config, PolicyNormalizer normalizer,
 Eigen::VectorXf MlpBcPolicy::act(const Eigen::VectorXf& observation) const {
   if (observation.size() != config_.obs_dim || !observation.allFinite()) {
     throw std::invalid_argument("MlpBcPolicy::act: the observation must have " +
-                                std::to_string(config_.obs_dim) +
-                                " finite entries (got " + std::to_string(observation.size()) +
+                                std::to_string(config_.obs_dim) + " finite entries (got " +
+                                std::to_string(observation.size()) +
                                 (observation.allFinite() ? ")" : ", not all finite)"));
   }
   const nn_core::NoGradGuard no_grad;
@@ -274,12 +265,11 @@ MlpBcTrainResult train_mlp_bc(const MlpBcTrainRequest& request) {
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       *request.progress << "bc epoch " << epoch + 1 << "/" << config.epochs << " loss "
                         << epoch_loss << " " << std::fixed << std::setprecision(1) << elapsed
-                        << " s ETA " << elapsed / (epoch + 1) * (config.epochs - epoch - 1)
-                        << " s" << std::defaultfloat << std::setprecision(6) << std::endl;
+                        << " s ETA " << elapsed / (epoch + 1) * (config.epochs - epoch - 1) << " s"
+                        << std::defaultfloat << std::setprecision(6) << std::endl;
     }
   }
-  return {MlpBcPolicy(config, std::move(normalizer), std::move(network)),
-          std::move(epoch_losses)};
+  return {MlpBcPolicy(config, std::move(normalizer), std::move(network)), std::move(epoch_losses)};
 }
 
 }  // namespace ddpm_policy

@@ -36,7 +36,6 @@ MinMaxNormalizer read_normalizer(const nn_core::StateDict& tensors, const std::s
 
 }  // namespace
 
-
 MinMaxNormalizer MinMaxNormalizer::fit(const RowMatrix& samples) {
   if (samples.rows() == 0 || samples.cols() == 0) {
     throw std::invalid_argument(

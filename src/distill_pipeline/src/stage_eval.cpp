@@ -1,7 +1,8 @@
 // Stage eval: PPO (stochastic and deterministic), the diffusion policy and, when the config has
-// one, the MLP BC baseline on the same eval.episodes seeds, in parallel; one row per (policy, episode) in eval/episodes.csv. The
-// first success and the first failure of each policy are replayed from their seeds with a scene
-// recorder (eval/recordings/), for the report's contact sheets and `eval_render`.
+// one, the MLP BC baseline on the same eval.episodes seeds, in parallel; one row per (policy,
+// episode) in eval/episodes.csv. The first success and the first failure of each policy are
+// replayed from their seeds with a scene recorder (eval/recordings/), for the report's contact
+// sheets and `eval_render`.
 #include <algorithm>
 
 #include "ddpm_policy/checkpoint.hpp"

@@ -1,11 +1,12 @@
 // Stage report: Table 1 of this run (eval/report.md, report.json) and its plots.
 #include <algorithm>
-#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <vector>
 
 #include "distill_pipeline/stages.hpp"
 #include "eval/atomic_file.hpp"
@@ -80,39 +81,26 @@ LearningCurve learning_curve(const std::filesystem::path& path) {
   return curve;
 }
 
-// The diffusion training loss from ddpm/loss.csv (epoch,step,loss,lr); a resumed run appends
-// the steps after its checkpoint again, so the last row of each step wins.
-eval::Series ddpm_loss(const std::filesystem::path& path) {
+// A loss curve from a training log CSV with a header row (ddpm/loss.csv: epoch,step,loss,lr;
+// bc/loss.csv: epoch,loss): columns `x` and `y` of every row. A resumed ddpm run appends the steps
+// after its checkpoint again, so the last row of each x wins.
+eval::Series loss_series(const std::filesystem::path& path, std::size_t x, std::size_t y) {
   std::istringstream lines(read_text(path));
-  std::map<double, double> loss_by_step;
+  std::map<double, double> y_by_x;
   std::string line;
   std::getline(lines, line);  // header
   while (std::getline(lines, line)) {
-    double epoch = 0, step = 0, loss = 0, lr = 0;
-    if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf", &epoch, &step, &loss, &lr) == 4) {
-      loss_by_step[step] = loss;
+    std::vector<double> values;
+    std::istringstream fields(line);
+    for (std::string field; std::getline(fields, field, ',');) {
+      values.push_back(std::atof(field.c_str()));
     }
+    if (values.size() > std::max(x, y)) y_by_x[values[x]] = values[y];
   }
   eval::Series series{"loss", {}, {}};
-  for (const auto& [step, loss] : loss_by_step) {
-    series.xs.push_back(step);
-    series.ys.push_back(loss);
-  }
-  return series;
-}
-
-// The MLP BC training loss from bc/loss.csv (epoch,loss).
-eval::Series bc_loss(const std::filesystem::path& path) {
-  std::istringstream lines(read_text(path));
-  eval::Series series{"loss", {}, {}};
-  std::string line;
-  std::getline(lines, line);  // header
-  while (std::getline(lines, line)) {
-    double epoch = 0, loss = 0;
-    if (std::sscanf(line.c_str(), "%lf,%lf", &epoch, &loss) == 2) {
-      series.xs.push_back(epoch);
-      series.ys.push_back(loss);
-    }
+  for (const auto& [x_value, y_value] : y_by_x) {
+    series.xs.push_back(x_value);
+    series.ys.push_back(y_value);
   }
   return series;
 }
@@ -173,11 +161,10 @@ std::vector<std::string> write_report_files(const RunDirectory& run, const Pipel
   std::vector<std::pair<std::string, std::string>> pairs = {
       {policy_names::kPpoStochastic, policy_names::kDiffusion},
       {policy_names::kPpoDeterministic, policy_names::kDiffusion}};
-  const bool has_bc = std::any_of(
-      evaluation.policy_names.begin(), evaluation.policy_names.end(),
-      [](const std::string& name) { return name == policy_names::kMlpBc; });
+  const bool has_bc = config.bc.has_value();  // then the eval stage ran MLP BC
   if (has_bc) pairs.push_back({policy_names::kMlpBc, policy_names::kDiffusion});
-  eval::TaskResult task = eval::task_result(display_name(config.task), evaluation, pairs, bootstrap);
+  eval::TaskResult task =
+      eval::task_result(display_name(config.task), evaluation, pairs, bootstrap);
   task.reference = paper_figures(config.task);
 
   nlohmann::json filter;
@@ -216,7 +203,7 @@ std::vector<std::string> write_report_files(const RunDirectory& run, const Pipel
           std::to_string(config.eval.bootstrap_resamples) + " resamples, seed " +
           std::to_string(config.seed) + ").",
       "Config hash (SHA-256 of config.yaml): " + run.config_hash() + "."};
-  if (has_bc && config.bc) {
+  if (has_bc) {
     std::ostringstream note;
     note << "MLP BC: the baseline without diffusion (robomimic's BC): the current observation "
             "through a ReLU MLP [";
@@ -247,12 +234,12 @@ std::vector<std::string> write_report_files(const RunDirectory& run, const Pipel
   write_plot_if_points(run.path("eval/ddpm_loss.svg"), {"Diffusion training loss",
                                                         "optimiser steps",
                                                         "epsilon MSE",
-                                                        {ddpm_loss(run.path(kDdpmLoss))}});
+                                                        {loss_series(run.path(kDdpmLoss), 1, 2)}});
   if (has_bc) {
     write_plot_if_points(run.path("eval/bc_loss.svg"), {"MLP BC training loss",
                                                         "epoch",
                                                         "action MSE (normalised)",
-                                                        {bc_loss(run.path(kBcLoss))}});
+                                                        {loss_series(run.path(kBcLoss), 0, 1)}});
   }
   eval::BarPlot bars;
   bars.title = "Success rate, " + display_name(config.task) + " (Wilson 95 %)";
