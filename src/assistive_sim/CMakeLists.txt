@@ -46,6 +46,8 @@ add_library(assistive_sim
   src/props.cpp
   src/robot_rig.cpp
   src/scene_view.cpp
+  src/scripted_controller.cpp
+  src/scripted_drinking_controller.cpp
   src/scripted_feeding_controller.cpp
   src/static_body.cpp
   src/task_registry.cpp
@@ -105,6 +107,7 @@ if(BUILD_TESTING)
     test/test_impairment.cpp
     test/test_multibody_instance.cpp
     test/test_scene_view.cpp
+    test/test_scripted_controller.cpp
     test/test_vector_env.cpp
   )
   target_link_libraries(test_assistive_sim PRIVATE assistive_sim GTest::gtest_main GTest::gmock)

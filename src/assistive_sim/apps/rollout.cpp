@@ -8,8 +8,8 @@
 #include <string>
 
 #include "assistive_sim/env.hpp"
-#include "assistive_sim/feeding_task.hpp"
-#include "assistive_sim/scripted_feeding_controller.hpp"
+#include "assistive_sim/scripted_controller.hpp"
+#include "assistive_sim/task_registry.hpp"
 
 namespace {
 
@@ -41,7 +41,8 @@ Options parse(int argc, char** argv) {
     const std::string flag = argv[i];
     if (flag == "--help") {
       std::cout << "usage: assistive_sim_rollout [--task feeding] [--policy zero|random|scripted]\n"
-                   "       [--episodes N] [--seed S] [--no-terminate-on-success]\n";
+                   "       [--episodes N] [--seed S] [--no-terminate-on-success]\n"
+                   "--policy scripted: feeding or drinking\n";
       std::exit(0);
     }
     if (flag == "--no-terminate-on-success") {
@@ -70,9 +71,6 @@ Options parse(int argc, char** argv) {
       throw std::invalid_argument("unknown flag '" + flag + "' (see --help)");
     }
   }
-  if (o.policy == "scripted" && o.task != "feeding") {
-    throw std::invalid_argument("--policy scripted exists for --task feeding only");
-  }
   return o;
 }
 
@@ -84,16 +82,15 @@ int main(int argc, char** argv) {
     const Options o = parse(argc, argv);
     EnvConfig config;
     config.terminate_on_success = o.terminate_on_success;
-    std::shared_ptr<const FeedingAssets> feeding;
     std::unique_ptr<Env> env;
-    if (o.task == "feeding") {
-      feeding = FeedingAssets::load();
-      env = std::make_unique<Env>(std::make_unique<FeedingTask>(feeding), config);
+    std::unique_ptr<ScriptedController> scripted;
+    if (o.policy == "scripted") {
+      ScriptedTask pair = make_scripted_task(o.task);
+      env = std::make_unique<Env>(std::move(pair.task), config);
+      scripted = std::move(pair.controller);
     } else {
       env = std::make_unique<Env>(task_factory(o.task)(), config);
     }
-    std::unique_ptr<ScriptedFeedingController> scripted;
-    if (o.policy == "scripted") scripted = std::make_unique<ScriptedFeedingController>(feeding);
     StepResult result;
     for (int e = 0; e < o.episodes; ++e) {
       const std::uint64_t seed = o.seed + static_cast<std::uint64_t>(e);

@@ -1,8 +1,5 @@
 #include "assistive_sim/scripted_feeding_controller.hpp"
 
-#include <jaco_model/jacobian.hpp>
-#include <stdexcept>
-
 #include "assistive_sim/props.hpp"
 #include "assistive_sim/tool_ik_step.hpp"
 
@@ -10,15 +7,10 @@ namespace assistive_sim {
 
 ScriptedFeedingController::ScriptedFeedingController(std::shared_ptr<const FeedingAssets> assets,
                                                      const ScriptedFeedingConfig& config)
-    : assets_(std::move(assets)), config_(config), data_(assets_->robot.kinematics) {
-  const RobotRig& rig = assets_->robot;
-  q_ = Eigen::VectorXd::Zero(rig.kinematics.nq);
-  for (int k = 0; k < rig.kinematics.nq; ++k) {
-    for (int finger : rig.finger_joints) {
-      if (finger == rig.kinematics_to_robot_joint[k]) q_[k] = rig.finger_opening;
-    }
-  }
-}
+    : assets_(std::move(assets)),
+      config_(config),
+      data_(assets_->robot.kinematics),
+      q_(assets_->robot.nominal_kinematics_q()) {}
 
 void ScriptedFeedingController::reset() {
   approached_ = false;
@@ -26,15 +18,9 @@ void ScriptedFeedingController::reset() {
 }
 
 Eigen::VectorXd ScriptedFeedingController::act(const Eigen::VectorXd& observation) {
-  if (observation.size() != 25) {
-    throw std::invalid_argument(
-        "ScriptedFeedingController: observation: wrong size: expected 25, got " +
-        std::to_string(observation.size()));
-  }
   const RobotRig& rig = assets_->robot;
-  for (int a = 0; a < 7; ++a) q_[rig.arm_kinematics_index[a]] = observation[10 + a];
   const jaco_model::Matrix6Xd& jacobian =
-      jaco_model::frame_jacobian(rig.kinematics, data_, q_, rig.tool_frame);
+      tool_jacobian_at_observation(rig, observation, "ScriptedFeedingController", q_, data_);
   const Eigen::Isometry3d& spoon = data_.frame_poses[rig.tool_frame];
   if (!has_reference_) {
     reference_orientation_ = spoon.linear();

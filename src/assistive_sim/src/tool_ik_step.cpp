@@ -1,8 +1,23 @@
 #include "assistive_sim/tool_ik_step.hpp"
 
 #include <Eigen/Cholesky>
+#include <jaco_model/jacobian.hpp>
+#include <stdexcept>
 
 namespace assistive_sim {
+
+const jaco_model::Matrix6Xd& tool_jacobian_at_observation(const RobotRig& rig,
+                                                          const Eigen::VectorXd& observation,
+                                                          const std::string& controller,
+                                                          Eigen::VectorXd& q,
+                                                          jaco_model::Data& data) {
+  if (observation.size() != 25) {
+    throw std::invalid_argument(controller + ": observation: wrong size: expected 25, got " +
+                                std::to_string(observation.size()));
+  }
+  for (int a = 0; a < 7; ++a) q[rig.arm_kinematics_index[a]] = observation[10 + a];
+  return jaco_model::frame_jacobian(rig.kinematics, data, q, rig.tool_frame);
+}
 
 Eigen::VectorXd tool_ik_action(const RobotRig& rig, const jaco_model::Matrix6Xd& jacobian,
                                const ToolIkStep& step, const RobotGains& gains) {
@@ -14,6 +29,12 @@ Eigen::VectorXd tool_ik_action(const RobotRig& rig, const jaco_model::Matrix6Xd&
     const auto column = jacobian.col(rig.arm_kinematics_index[a]);
     j.block<3, 1>(0, a) = column.head<3>() + column.tail<3>().cross(step.point_offset);
     j.block<3, 1>(3, a) = column.tail<3>();
+  }
+  if (!step.free_axis.isZero()) {
+    const Eigen::Matrix3d projection =
+        Eigen::Matrix3d::Identity() - step.free_axis * step.free_axis.transpose();
+    j.bottomRows<3>() = projection * j.bottomRows<3>();
+    error.tail<3>() = projection * error.tail<3>();
   }
   const Eigen::Matrix<double, 6, 6> jjt =
       j * j.transpose() + step.damping * step.damping * Eigen::Matrix<double, 6, 6>::Identity();

@@ -5,7 +5,6 @@
 
 #include "assistive_sim/env.hpp"
 #include "assistive_sim/feeding_task.hpp"
-#include "assistive_sim/scripted_feeding_controller.hpp"
 #include "arm_configurations.hpp"
 #include "assistive_sim/vector_env.hpp"
 
@@ -168,23 +167,6 @@ TEST_F(FeedingTaskTest, VectorEnvReportsABadActionWithoutStoppingTheOthers) {
   EXPECT_THROW(envs.step(actions, results), std::invalid_argument);
   EXPECT_EQ(envs.env(0).elapsed_steps(), 1);
   EXPECT_EQ(envs.env(1).elapsed_steps(), 0);
-}
-
-TEST_F(FeedingTaskTest, ScriptedControllerSucceedsOnAtLeastEightyPercentOfTwentySeeds) {
-  Env env(std::make_unique<FeedingTask>(assets_), EnvConfig{});
-  ScriptedFeedingController controller(assets_);
-  int successes = 0;
-  for (std::uint64_t seed = 1001; seed < 1021; ++seed) {
-    Eigen::VectorXd observation = env.reset(seed);
-    controller.reset();
-    StepResult result;
-    do {
-      env.step(controller.act(observation), result);
-      observation = result.observation;
-    } while (!result.terminated && !result.truncated);
-    if (result.info.success) ++successes;
-  }
-  EXPECT_GE(successes, 16);
 }
 
 TEST(FeedingImpairmentTest, DefaultDrawsAssistiveGymsRandomImpairment) {

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "assistive_sim/feeding_task.hpp"
+#include "assistive_sim/scripted_controller.hpp"
 
 namespace assistive_sim {
 
@@ -19,14 +20,14 @@ struct ScriptedFeedingConfig {
   double damping = 0.05;            // DLS damping lambda
 };
 
-class ScriptedFeedingController {
+class ScriptedFeedingController final : public ScriptedController {
  public:
   explicit ScriptedFeedingController(std::shared_ptr<const FeedingAssets> assets,
                                      const ScriptedFeedingConfig& config = {});
   /// Starts an episode (forgets the phase and the reference orientation).
-  void reset();
+  void reset() override;
   /// The 7-d action for a 25-d Feeding observation.
-  Eigen::VectorXd act(const Eigen::VectorXd& observation);
+  Eigen::VectorXd act(const Eigen::VectorXd& observation) override;
 
  private:
   std::shared_ptr<const FeedingAssets> assets_;

@@ -3,6 +3,7 @@
 // turned into an action (delta joint targets per env.py take_step). The scripted controllers of
 // Feeding and Drinking are sequences of such steps.
 #include <jaco_model/data.hpp>
+#include <string>
 
 #include "assistive_sim/robot_rig.hpp"
 
@@ -13,13 +14,25 @@ struct ToolIkStep {
   Eigen::Vector3d point_offset = Eigen::Vector3d::Zero();
   Eigen::Vector3d position_error = Eigen::Vector3d::Zero();  // wanted motion of the point, m
   Eigen::Vector3d rotation_error = Eigen::Vector3d::Zero();  // wanted rotation (axis * angle)
-  double damping = 0.05;                                     // DLS lambda
+  /// Unit axis (robot base) about which the tool's rotation is left free, e.g. a cup's symmetry
+  /// axis; zero: the whole orientation is controlled.
+  Eigen::Vector3d free_axis = Eigen::Vector3d::Zero();
+  double damping = 0.05;  // DLS lambda
 };
+
+/// Reads the arm joint angles of a 25-d Jaco task observation (entries 10-16) into `q` (jaco_model
+/// order; the other entries are kept) and returns the Jacobian of rig.tool_frame; `data` then
+/// holds the frame poses. Throws std::invalid_argument naming `controller` on a wrong size.
+const jaco_model::Matrix6Xd& tool_jacobian_at_observation(const RobotRig& rig,
+                                                          const Eigen::VectorXd& observation,
+                                                          const std::string& controller,
+                                                          Eigen::VectorXd& q,
+                                                          jaco_model::Data& data);
 
 /// `jacobian` is jaco_model's frame Jacobian of rig.tool_frame (robot base axes). Returns the
 /// 7-d action, clipped to [-1, 1], whose joint deltas (action x multiplier x frame_skip) are
 /// J^T (J J^T + lambda^2 I)^-1 [position_error; rotation_error] with J the point's arm
-/// Jacobian.
+/// Jacobian; with a free axis a, the rotation rows and error are projected by I - a a^T.
 Eigen::VectorXd tool_ik_action(const RobotRig& rig, const jaco_model::Matrix6Xd& jacobian,
                                const ToolIkStep& step, const RobotGains& gains);
 

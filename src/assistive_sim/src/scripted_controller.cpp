@@ -1,0 +1,32 @@
+#include "assistive_sim/scripted_controller.hpp"
+
+#include <stdexcept>
+
+#include "assistive_sim/scripted_drinking_controller.hpp"
+#include "assistive_sim/scripted_feeding_controller.hpp"
+
+namespace assistive_sim {
+
+std::vector<std::string> scripted_tasks() { return {"feeding", "drinking"}; }
+
+ScriptedTask make_scripted_task(const std::string& name) {
+  ScriptedTask scripted;
+  if (name == "feeding") {
+    const std::shared_ptr<const FeedingAssets> assets = FeedingAssets::load();
+    scripted.task = std::make_unique<FeedingTask>(assets);
+    scripted.controller = std::make_unique<ScriptedFeedingController>(assets);
+    return scripted;
+  }
+  if (name == "drinking") {
+    const std::shared_ptr<const DrinkingAssets> assets = DrinkingAssets::load();
+    scripted.task = std::make_unique<DrinkingTask>(assets);
+    scripted.controller = std::make_unique<ScriptedDrinkingController>(assets);
+    return scripted;
+  }
+  std::string known;
+  for (const std::string& task : scripted_tasks()) known += (known.empty() ? "" : ", ") + task;
+  throw std::invalid_argument("no scripted controller for task '" + name + "' (scripted: " +
+                              known + ")");
+}
+
+}  // namespace assistive_sim
