@@ -1,6 +1,8 @@
 #include "assistive_sim/props.hpp"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace assistive_sim::props {
@@ -163,22 +165,24 @@ Eigen::Isometry3d wiper_cloth_frame() {
   return at(0, 0, -0.039);
 }
 
-LinkDescription wiper() {
+LinkDescription wiper(double link_inertia) {
+  if (!(link_inertia > 0)) {
+    throw std::invalid_argument("props::wiper: link_inertia must be > 0 (got " +
+                                std::to_string(link_inertia) + ")");
+  }
   LinkDescription link;
   link.name = "wiper";
   link.mass = 3 * kWiperLinkMass;
   link.collision.push_back(Shape::box(kWiperHandle, at(0, 0, -0.01)));
   link.collision.push_back(Shape::box(kWiperPlate, at(0, 0, -0.035)));
   link.collision.push_back(Shape::box(kWiperCloth, wiper_cloth_frame()));
-  // Each box's inertia about its own centre plus its offset from the common centre of mass.
+  // Each link's inertia about its own centre plus its offset from the common centre of mass.
   const double centre_z = (-0.01 - 0.035 - 0.039) / 3.0;
   link.com_frame = at(0, 0, centre_z);
   Eigen::Vector3d inertia = Eigen::Vector3d::Zero();
-  const std::pair<Eigen::Vector3d, double> boxes[] = {
-      {kWiperHandle, -0.01}, {kWiperPlate, -0.035}, {kWiperCloth, -0.039}};
-  for (const auto& [size, z] : boxes) {
+  for (const double z : {-0.01, -0.035, -0.039}) {  // handle, plate, cloth
     const double d2 = (z - centre_z) * (z - centre_z);
-    inertia += box_inertia(kWiperLinkMass, size) + kWiperLinkMass * Eigen::Vector3d(d2, d2, 0);
+    inertia += Eigen::Vector3d::Constant(link_inertia) + kWiperLinkMass * Eigen::Vector3d(d2, d2, 0);
   }
   link.principal_inertia = inertia;
   return link;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <stdexcept>
 
 #include "assistive_sim/bed_bathing_task.hpp"
 #include "assistive_sim/env.hpp"
@@ -28,6 +29,19 @@ double distance_to_line(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
   const Eigen::Vector3d axis = (b - a).normalized();
   const Eigen::Vector3d d = p - a;
   return (d - d.dot(axis) * axis).norm();
+}
+
+TEST(WiperTest, InertiaIsTheThreeUrdfLinksAboutTheirCommonCentreOfMass) {
+  const LinkDescription wiper = props::wiper(1.0);
+  EXPECT_DOUBLE_EQ(wiper.mass, 0.3);
+  // Handle, plate and cloth centres at z -0.01, -0.035, -0.039: mean -0.028.
+  EXPECT_NEAR(wiper.com_frame.translation().z(), -0.028, 1e-12);
+  const double offsets = 0.1 * (0.018 * 0.018 + 0.007 * 0.007 + 0.011 * 0.011);
+  EXPECT_NEAR(wiper.principal_inertia.x(), 3.0 + offsets, 1e-12);
+  EXPECT_NEAR(wiper.principal_inertia.y(), 3.0 + offsets, 1e-12);
+  EXPECT_NEAR(wiper.principal_inertia.z(), 3.0, 1e-12);
+  EXPECT_EQ(BedBathingConfig().wiper_link_inertia, 1.0);  // wiper.urdf
+  EXPECT_THROW(props::wiper(0.0), std::invalid_argument);
 }
 
 TEST_F(BedBathingTaskTest, ObservationFollowsTheReferenceTwentyFourEntryLayout) {

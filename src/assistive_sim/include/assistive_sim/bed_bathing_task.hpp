@@ -21,6 +21,7 @@ namespace assistive_sim {
 struct BedBathingConfig {
   RobotGains gains;              // jaco.py defaults (kp 0.05, force 1): bed_bathing.py sets none
   double finger_opening = 1.10;  // rad, §4.3 wiper
+  double wiper_link_inertia = 1.0;  // kg m^2, each wiper link's ixx = iyy = izz (wiper.urdf)
   BedSceneConfig bed;            // bed_bathing.py scene: its defaults are Bed Bathing's
   // Start pose and base search (§2.3)
   Eigen::Vector3d start_position{-0.6, 0.2, 1.0};  // end effector, world

@@ -46,9 +46,10 @@ Eigen::Isometry3d spoon_bowl_frame();
 /// The bed-bathing wiper (bed_bathing/wiper.urdf), 0.3 kg (3 x 0.1 kg), in the tool base frame
 /// (the handle's): the handle box 0.04 x 0.04 x 0.06 m at z -0.01, the tool plate 0.10 x 0.05 x
 /// 0.01 m at z -0.035 and the cloth 0.09 x 0.04 x 0.005 m at z -0.039 (wiper_cloth_frame()),
-/// 1.5 mm proud of the plate. One rigid link; the inertia is the boxes' own (the URDF's 1 kg m^2
-/// per link would make the wrist motors, force 1, nearly unable to turn it).
-LinkDescription wiper();
+/// 1.5 mm proud of the plate. One rigid link whose inertia is the three links' about the common
+/// centre of mass, each link `link_inertia` (kg m^2) about each axis of its own centre
+/// (wiper.urdf: 1, which makes the wrist motors, force 1, slow to turn it).
+LinkDescription wiper(double link_inertia);
 
 /// The cloth's frame (wiper.urdf link 1) in the wiper's tool frame: its centre, axes unrotated.
 Eigen::Isometry3d wiper_cloth_frame();
