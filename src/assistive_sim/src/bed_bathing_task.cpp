@@ -114,28 +114,30 @@ bool capsule_box_patch(const fcl::CollisionObjectd& capsule, const fcl::Collisio
 }  // namespace
 
 void body_contact_points(const FclBody& cloth, const FclBody& human, int max_per_pair,
-                         double patch_spacing, double gap, std::vector<Eigen::Vector3d>& out) {
+                         const std::optional<ContactPatch>& patch,
+                         std::vector<Eigen::Vector3d>& out) {
   if (max_per_pair < 1) {
     throw std::invalid_argument("body_contact_points: max_per_pair must be >= 1 (got " +
                                 std::to_string(max_per_pair) + ")");
   }
-  if (!(patch_spacing > 0)) {
-    throw std::invalid_argument("body_contact_points: patch_spacing must be > 0 (got " +
-                                std::to_string(patch_spacing) + ")");
+  if (patch && !(patch->spacing > 0)) {
+    throw std::invalid_argument("body_contact_points: patch spacing must be > 0 (got " +
+                                std::to_string(patch->spacing) + ")");
   }
-  if (!(gap >= 0)) {
-    throw std::invalid_argument("body_contact_points: gap must be >= 0 (got " +
-                                std::to_string(gap) + ")");
+  if (patch && !(patch->gap >= 0)) {
+    throw std::invalid_argument("body_contact_points: patch gap must be >= 0 (got " +
+                                std::to_string(patch->gap) + ")");
   }
   out.clear();
   const fcl::CollisionRequestd request(static_cast<std::size_t>(max_per_pair), true);
+  const double gap = patch ? patch->gap : 0.0;
   for (const auto& a : cloth.objects()) {
     if (!cloth.link_enabled(a.link)) continue;
     fcl::AABBd reach = a.object.getAABB();
     reach.expand(Eigen::Vector3d::Constant(gap));
     for (const auto& b : human.objects()) {
       if (!human.link_enabled(b.link) || !reach.overlap(b.object.getAABB())) continue;
-      if (capsule_box_patch(b.object, a.object, patch_spacing, gap, out)) continue;
+      if (patch && capsule_box_patch(b.object, a.object, patch->spacing, patch->gap, out)) continue;
       fcl::CollisionResultd result;
       fcl::collide(&a.object, &b.object, request, result);
       for (std::size_t c = 0; c < result.numContacts(); ++c) out.push_back(result.getContact(c).pos);
@@ -390,8 +392,7 @@ double BedBathingTask::step(const Eigen::VectorXd& action, Eigen::VectorXd& obse
   wiper_fcl_.set_link_poses(tool_poses_);
   tool_poses_[0] = tool * props::wiper_cloth_frame();
   cloth_fcl_.set_link_poses(tool_poses_);
-  body_contact_points(cloth_fcl_, human, c.cloth_contacts, c.contact_patch_spacing,
-                      c.contact_gap, contacts_);
+  body_contact_points(cloth_fcl_, human, c.cloth_contacts, c.cloth_contact_patch, contacts_);
   measures.targets_cleaned = wipe(contacts_);
   measures.tool_distance = signed_body_distance(wiper_fcl_, human);
   measures.action_norm = action.norm();

@@ -130,24 +130,33 @@ TEST(BedBathingWiping, CleansUncleanedTargetsStrictlyWithinTheRadiusOfAContact) 
   EXPECT_THROW(clean_targets({}, targets, 0.0, cleaned), std::invalid_argument);
 }
 
-TEST(BedBathingWiping, ClothContactsWithACapsuleLieOnItsSurfaceAndDistanceIsSigned) {
-  // A horizontal arm capsule (r 0.04) along y, the cloth centred above it at a chosen height.
+// A horizontal arm capsule (r 0.04, 0.3 m) along y at the origin.
+FclBody horizontal_arm() {
   LinkDescription arm;
   arm.name = "arm";
   Eigen::Isometry3d along_y = Eigen::Isometry3d::Identity();
   along_y.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
   arm.collision.push_back(Shape::capsule(0.04, 0.3, along_y));
-  auto arm_shapes = std::make_shared<const FclShapes>(props::single_link_body("arm", arm));
-  auto cloth_shapes =
-      std::make_shared<const FclShapes>(props::single_link_body("cloth", props::wiper_cloth()));
-  FclBody arm_body(arm_shapes), cloth(cloth_shapes);
-  arm_body.set_link_poses({Eigen::Isometry3d::Identity()});
+  FclBody body(std::make_shared<const FclShapes>(props::single_link_body("arm", arm)));
+  body.set_link_poses({Eigen::Isometry3d::Identity()});
+  return body;
+}
+
+// The wiper's cloth box alone; the tests place it above the arm.
+FclBody wiper_cloth_body() {
+  return FclBody(
+      std::make_shared<const FclShapes>(props::single_link_body("cloth", props::wiper_cloth())));
+}
+
+TEST(BedBathingWiping, APatchGivesTheClothsWholeTouchingStripOnACapsuleAndDistanceIsSigned) {
+  FclBody arm_body = horizontal_arm(), cloth = wiper_cloth_body();
   Eigen::Isometry3d cloth_pose = Eigen::Isometry3d::Identity();
   std::vector<Eigen::Vector3d> contacts;
 
+  const ContactPatch patch{0.01, 0.0};
   cloth_pose.translation() = Eigen::Vector3d(0, 0.05, 0.04 + 0.0025 - 0.002);  // 2 mm pressed in
   cloth.set_link_poses({cloth_pose});
-  body_contact_points(cloth, arm_body, 8, 0.01, 0.0, contacts);
+  body_contact_points(cloth, arm_body, 8, patch, contacts);
   ASSERT_FALSE(contacts.empty());
   double low = 1.0, high = -1.0;
   for (const Eigen::Vector3d& c : contacts) {
@@ -161,15 +170,38 @@ TEST(BedBathingWiping, ClothContactsWithACapsuleLieOnItsSurfaceAndDistanceIsSign
 
   cloth_pose.translation().z() = 0.04 + 0.0025 + 0.01;  // 1 cm above the arm
   cloth.set_link_poses({cloth_pose});
-  body_contact_points(cloth, arm_body, 8, 0.01, 0.0, contacts);
+  body_contact_points(cloth, arm_body, 8, patch, contacts);
   EXPECT_TRUE(contacts.empty());
   EXPECT_NEAR(signed_body_distance(cloth, arm_body), 0.01, 1e-6);
-  EXPECT_THROW(body_contact_points(cloth, arm_body, 0, 0.01, 0.0, contacts), std::invalid_argument);
-  EXPECT_THROW(body_contact_points(cloth, arm_body, 8, 0.0, 0.0, contacts), std::invalid_argument);
-  EXPECT_THROW(body_contact_points(cloth, arm_body, 8, 0.01, -1.0, contacts), std::invalid_argument);
+  EXPECT_THROW(body_contact_points(cloth, arm_body, 0, patch, contacts), std::invalid_argument);
+  EXPECT_THROW(body_contact_points(cloth, arm_body, 8, ContactPatch{0.0, 0.0}, contacts),
+               std::invalid_argument);
+  EXPECT_THROW(body_contact_points(cloth, arm_body, 8, ContactPatch{0.01, -1.0}, contacts),
+               std::invalid_argument);
   // Within the gap the cloth 1 cm above the arm touches it.
-  body_contact_points(cloth, arm_body, 8, 0.01, 0.011, contacts);
+  body_contact_points(cloth, arm_body, 8, ContactPatch{0.01, 0.011}, contacts);
   EXPECT_FALSE(contacts.empty());
+}
+
+TEST(BedBathingWiping, WithoutAPatchOnlyAnOverlapTouchesAndFclGivesOnePointPerShapePair) {
+  FclBody arm_body = horizontal_arm(), cloth = wiper_cloth_body();
+  Eigen::Isometry3d cloth_pose = Eigen::Isometry3d::Identity();
+  std::vector<Eigen::Vector3d> contacts;
+
+  cloth_pose.translation() = Eigen::Vector3d(0, 0.05, 0.04 + 0.0025 - 0.002);  // 2 mm pressed in
+  cloth.set_link_poses({cloth_pose});
+  body_contact_points(cloth, arm_body, 8, std::nullopt, contacts);
+  ASSERT_EQ(contacts.size(), 1u);
+  EXPECT_NEAR(std::hypot(contacts[0].x(), contacts[0].z()), 0.04, 0.003);  // at the surface
+  EXPECT_NEAR(contacts[0].y(), 0.05, 0.02 + 1e-9);                         // under the cloth
+
+  cloth_pose.translation().z() = 0.04 + 0.0025 + 0.0005;  // resting 0.5 mm above: no overlap
+  cloth.set_link_poses({cloth_pose});
+  body_contact_points(cloth, arm_body, 8, std::nullopt, contacts);
+  EXPECT_TRUE(contacts.empty());
+  body_contact_points(cloth, arm_body, 8, ContactPatch{}, contacts);  // the 2 mm patch touches
+  EXPECT_FALSE(contacts.empty());
+  EXPECT_FALSE(BedBathingConfig().cloth_contact_patch.has_value());  // the default: no patch
 }
 
 TEST(BedBathingReward, TermsAreTheConfigWeightsTimesTheMeasures) {

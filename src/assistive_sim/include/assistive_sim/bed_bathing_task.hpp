@@ -4,6 +4,7 @@
 // points on the person's right upper arm and forearm with its cloth.
 #include <human_model/impairment.hpp>
 #include <memory>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -16,6 +17,15 @@
 #include "assistive_sim/task.hpp"
 
 namespace assistive_sim {
+
+/// The cloth's whole touching patch on an arm capsule (body_contact_points): the capsule's axis
+/// sampled every `spacing`, each sample's capsule-radius sphere within `gap` of the cloth box
+/// giving its point nearest the box. Bullet's solver holds a pressed cloth at the surface, to
+/// within about a millimetre, rather than inside it.
+struct ContactPatch {
+  double spacing = 0.01;  // m
+  double gap = 0.002;     // m, a cloth-arm gap that still counts as touching
+};
 
 /// Every constant of the task, with its source.
 struct BedBathingConfig {
@@ -36,10 +46,11 @@ struct BedBathingConfig {
       human_model::ImpairmentKind::kWeakness, human_model::ImpairmentKind::kTremor};
   double wipe_radius = 0.025;  // m, a target within this of a cloth contact is cleaned
   int cloth_contacts = 8;      // FCL contact points asked per cloth-link pair
-  double contact_patch_spacing = 0.01;  // m, axis sampling of the cloth's patch on an arm capsule
-  // m, a cloth-arm gap that still counts as touching: Bullet's solver holds a pressed cloth at
-  // the surface to within about a millimetre rather than inside it.
-  double contact_gap = 0.002;
+  // How the cloth's contacts with the person are found: unset (the default), FCL's points where
+  // the cloth box overlaps the person's shapes, with which PPO's success matches the paper's
+  // 2 %; set, the cloth's whole touching patch on an arm capsule, far more generous (PPO 35 %,
+  // docs/results.md, Bed Bathing).
+  std::optional<ContactPatch> cloth_contact_patch;
   // config.ini [bed_bathing]
   double distance_weight = 1.0;
   double action_weight = 0.01;
@@ -85,15 +96,14 @@ int clean_targets(const std::vector<Eigen::Vector3d>& contacts,
                   const std::vector<Eigen::Vector3d>& targets, double radius,
                   std::vector<bool>& cleaned);
 
-/// Contact points (world) of `cloth` on `human`, overwriting `out`. Where a box of the cloth meets
-/// a capsule of the person (the arm), the whole touching patch: the capsule surface points over
-/// its axis sampled every `patch_spacing` whose capsule-radius sphere is within `gap` of the box
-/// (FCL's box-capsule collision reports one point, PyBullet's manifold up to four over the
-/// contact, kept up to its breaking threshold). Other pairs: FCL's contact points of overlapping
-/// shapes, at most `max_per_pair`. Throws std::invalid_argument on max_per_pair < 1,
-/// patch_spacing <= 0 or gap < 0.
+/// Contact points (world) of `cloth` on `human`, overwriting `out`: FCL's contact points of
+/// overlapping shapes, at most `max_per_pair` per shape pair (one for a box and a capsule). With a
+/// `patch`, a box of the cloth meeting a capsule of the person (the arm) gives the whole touching
+/// patch instead (ContactPatch). Throws std::invalid_argument on max_per_pair < 1, a patch
+/// spacing <= 0 or a patch gap < 0.
 void body_contact_points(const FclBody& cloth, const FclBody& human, int max_per_pair,
-                         double patch_spacing, double gap, std::vector<Eigen::Vector3d>& out);
+                         const std::optional<ContactPatch>& patch,
+                         std::vector<Eigen::Vector3d>& out);
 
 /// Signed distance between two FCL bodies: the smallest surface distance, or minus the deepest
 /// penetration when they overlap (PyBullet getClosestPoints' distance).
