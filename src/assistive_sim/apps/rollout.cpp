@@ -6,6 +6,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "assistive_sim/env.hpp"
 #include "assistive_sim/scripted_controller.hpp"
@@ -40,9 +41,17 @@ Options parse(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
     if (flag == "--help") {
-      std::cout << "usage: assistive_sim_rollout [--task feeding] [--policy zero|random|scripted]\n"
+      const auto joined = [](const std::vector<std::string>& names) {
+        std::string text;
+        for (const std::string& name : names) text += (text.empty() ? "" : "|") + name;
+        return text;
+      };
+      std::cout << "usage: assistive_sim_rollout [--task " << Options().task
+                << "] [--policy zero|random|scripted]\n"
                    "       [--episodes N] [--seed S] [--no-terminate-on-success]\n"
-                   "--policy scripted: feeding or drinking\n";
+                   "--task: "
+                << joined(assistive_sim::registered_tasks())
+                << "\n--policy scripted: " << joined(assistive_sim::scripted_tasks()) << "\n";
       std::exit(0);
     }
     if (flag == "--no-terminate-on-success") {
