@@ -100,6 +100,7 @@ if(BUILD_TESTING)
     test/test_bed_bathing_task.cpp
     test/test_bed_scene.cpp
     test/test_body_description.cpp
+    test/test_bullet_world.cpp
     test/test_collision_queries.cpp
     test/test_drinking_task.cpp
     test/test_env.cpp

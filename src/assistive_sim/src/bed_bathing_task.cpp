@@ -145,6 +145,20 @@ void body_contact_points(const FclBody& cloth, const FclBody& human, int max_per
   }
 }
 
+void manifold_cloth_points(const std::vector<ManifoldContact>& tool_person, int cloth_child,
+                           double max_distance, std::vector<Eigen::Vector3d>& out) {
+  if (!(max_distance >= 0)) {
+    throw std::invalid_argument("manifold_cloth_points: max_distance must be >= 0 (got " +
+                                std::to_string(max_distance) + ")");
+  }
+  out.clear();
+  for (const ManifoldContact& contact : tool_person) {
+    if (contact.child_a == cloth_child && contact.distance <= max_distance) {
+      out.push_back(contact.on_b);
+    }
+  }
+}
+
 double signed_body_distance(const FclBody& a, const FclBody& b) {
   const fcl::CollisionRequestd contact_request(1, true);
   double deepest = 0.0;
@@ -392,7 +406,17 @@ double BedBathingTask::step(const Eigen::VectorXd& action, Eigen::VectorXd& obse
   wiper_fcl_.set_link_poses(tool_poses_);
   tool_poses_[0] = tool * props::wiper_cloth_frame();
   cloth_fcl_.set_link_poses(tool_poses_);
-  body_contact_points(cloth_fcl_, human, c.cloth_contacts, c.cloth_contact_patch, contacts_);
+  if (c.cloth_contact_source == ClothContactSource::kManifold) {
+    world.contacts_between(kTool, kHuman, manifold_contacts_);
+    manifold_cloth_points(manifold_contacts_, props::kWiperClothShape, c.cloth_contact_distance,
+                          contacts_);
+  } else {
+    const std::optional<ContactPatch> patch =
+        c.cloth_contact_source == ClothContactSource::kPatch
+            ? std::optional<ContactPatch>(c.cloth_contact_patch)
+            : std::nullopt;
+    body_contact_points(cloth_fcl_, human, c.cloth_contacts, patch, contacts_);
+  }
   measures.targets_cleaned = wipe(contacts_);
   measures.tool_distance = signed_body_distance(wiper_fcl_, human);
   measures.action_norm = action.norm();

@@ -174,6 +174,30 @@ double World::normal_force_between(int entity_a, int entity_b) const {
   return force / config_.time_step;
 }
 
+void World::contacts_between(int entity_a, int entity_b, std::vector<ManifoldContact>& out) const {
+  out.clear();
+  const int n = dispatcher_->getNumManifolds();
+  for (int m = 0; m < n; ++m) {
+    const btPersistentManifold* manifold = dispatcher_->getInternalManifoldPointer()[m];
+    const ColliderTag tag0 = tag_of(*manifold->getBody0());
+    const ColliderTag tag1 = tag_of(*manifold->getBody1());
+    const bool forward = tag0.entity == entity_a && tag1.entity == entity_b;
+    if (!forward && !(tag0.entity == entity_b && tag1.entity == entity_a)) continue;
+    for (int c = 0; c < manifold->getNumContacts(); ++c) {
+      const btManifoldPoint& point = manifold->getContactPoint(c);
+      ManifoldContact contact;
+      contact.a = forward ? tag0 : tag1;
+      contact.b = forward ? tag1 : tag0;
+      contact.child_a = forward ? point.m_index0 : point.m_index1;
+      contact.child_b = forward ? point.m_index1 : point.m_index0;
+      contact.on_a = from_bullet(forward ? point.getPositionWorldOnA() : point.getPositionWorldOnB());
+      contact.on_b = from_bullet(forward ? point.getPositionWorldOnB() : point.getPositionWorldOnA());
+      contact.distance = point.getDistance();
+      out.push_back(contact);
+    }
+  }
+}
+
 void World::tag(btCollisionObject& object, ColliderTag tag) {
   object.setUserIndex(tag.entity);
   object.setUserIndex2(tag.link);

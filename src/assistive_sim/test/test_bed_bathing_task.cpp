@@ -201,7 +201,36 @@ TEST(BedBathingWiping, WithoutAPatchOnlyAnOverlapTouchesAndFclGivesOnePointPerSh
   EXPECT_TRUE(contacts.empty());
   body_contact_points(cloth, arm_body, 8, ContactPatch{}, contacts);  // the 2 mm patch touches
   EXPECT_FALSE(contacts.empty());
-  EXPECT_FALSE(BedBathingConfig().cloth_contact_patch.has_value());  // the default: no patch
+}
+
+TEST(BedBathingWiping, ManifoldPointsAreThePersonsSideOfTheClothShapeWithinTheDistance) {
+  auto point = [](int child, double distance, double y) {
+    ManifoldContact contact;
+    contact.child_a = child;
+    contact.distance = distance;
+    contact.on_a = Eigen::Vector3d(0, y, 0.05);
+    contact.on_b = Eigen::Vector3d(0, y, 0.04);
+    return contact;
+  };
+  const int cloth = props::kWiperClothShape;
+  const std::vector<ManifoldContact> tool_person = {
+      point(cloth, -0.002, 0.01),   // pressed in: counts
+      point(cloth, 0.0009, 0.02),   // resting within the threshold: counts
+      point(cloth, 0.0011, 0.03),   // beyond it
+      point(cloth - 1, -0.001, 0.04),  // the plate, not the cloth
+  };
+  std::vector<Eigen::Vector3d> contacts;
+  manifold_cloth_points(tool_person, cloth, 0.001, contacts);
+  ASSERT_EQ(contacts.size(), 2u);
+  EXPECT_EQ(contacts[0], Eigen::Vector3d(0, 0.01, 0.04));  // the person's side
+  EXPECT_EQ(contacts[1], Eigen::Vector3d(0, 0.02, 0.04));
+  manifold_cloth_points({}, cloth, 0.001, contacts);
+  EXPECT_TRUE(contacts.empty());
+  EXPECT_THROW(manifold_cloth_points(tool_person, cloth, -1e-3, contacts), std::invalid_argument);
+  // The default is the reference's own predicate, at PyBullet's breaking threshold for the cloth.
+  EXPECT_EQ(BedBathingConfig().cloth_contact_source, ClothContactSource::kManifold);
+  EXPECT_NEAR(BedBathingConfig().cloth_contact_distance,
+              0.02 * Eigen::Vector3d(0.045, 0.02, 0.0025).norm(), 2e-5);
 }
 
 TEST(BedBathingReward, TermsAreTheConfigWeightsTimesTheMeasures) {

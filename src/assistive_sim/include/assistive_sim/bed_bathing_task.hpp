@@ -27,6 +27,19 @@ struct ContactPatch {
   double gap = 0.002;     // m, a cloth-arm gap that still counts as touching
 };
 
+/// Where the cloth's contacts with the person, which clean the targets, come from.
+enum class ClothContactSource {
+  /// The reference's own: PyBullet's getContactPoints(wiper, human, link 1), i.e. the points of
+  /// Bullet's persistent cloth-person contact manifolds (at most 4 per shape pair, one new point
+  /// per step, kept while they stay within the breaking threshold), here read from the task's
+  /// own Bullet world, those within BedBathingConfig::cloth_contact_distance.
+  kManifold,
+  /// FCL's points where the cloth box overlaps the person's shapes (penetration only).
+  kOverlap,
+  /// The cloth's whole touching patch on an arm capsule (ContactPatch), far more generous.
+  kPatch,
+};
+
 /// Every constant of the task, with its source.
 struct BedBathingConfig {
   RobotGains gains;              // jaco.py defaults (kp 0.05, force 1): bed_bathing.py sets none
@@ -45,12 +58,15 @@ struct BedBathingConfig {
       human_model::ImpairmentKind::kNone, human_model::ImpairmentKind::kLimits,
       human_model::ImpairmentKind::kWeakness, human_model::ImpairmentKind::kTremor};
   double wipe_radius = 0.025;  // m, a target within this of a cloth contact is cleaned
-  int cloth_contacts = 8;      // FCL contact points asked per cloth-link pair
-  // How the cloth's contacts with the person are found: unset (the default), FCL's points where
-  // the cloth box overlaps the person's shapes, with which PPO's success matches the paper's
-  // 2 %; set, the cloth's whole touching patch on an arm capsule, far more generous (PPO 35 %,
-  // docs/results.md, Bed Bathing).
-  std::optional<ContactPatch> cloth_contact_patch;
+  // How the cloth's contacts with the person are found (docs/results.md, Bed Bathing: PPO at
+  // 2 M steps succeeds on 35 % with the patch, 1 % with overlaps only; the paper: 2 %).
+  ClothContactSource cloth_contact_source = ClothContactSource::kManifold;
+  // kManifold: a manifold point counts up to this distance, PyBullet's contact breaking
+  // threshold for the cloth link (Bullet's relative threshold, 0.02 x the shape's angular motion
+  // disc: 0.02 x 0.0493 m, the half diagonal of the 0.09 x 0.04 x 0.005 m box).
+  double cloth_contact_distance = 0.001;  // m
+  int cloth_contacts = 8;        // kOverlap, kPatch: FCL contact points asked per shape pair
+  ContactPatch cloth_contact_patch;  // kPatch
   // config.ini [bed_bathing]
   double distance_weight = 1.0;
   double action_weight = 0.01;
@@ -104,6 +120,13 @@ int clean_targets(const std::vector<Eigen::Vector3d>& contacts,
 void body_contact_points(const FclBody& cloth, const FclBody& human, int max_per_pair,
                          const std::optional<ContactPatch>& patch,
                          std::vector<Eigen::Vector3d>& out);
+
+/// The cloth's contact points on the person from the manifold points between the tool (side a)
+/// and the person (side b), overwriting `out`: the person's side of every point on the tool's
+/// child shape `cloth_child` within `max_distance` (PyBullet getContactPoints' positionOnB for
+/// the cloth link). Throws std::invalid_argument on max_distance < 0.
+void manifold_cloth_points(const std::vector<ManifoldContact>& tool_person, int cloth_child,
+                           double max_distance, std::vector<Eigen::Vector3d>& out);
 
 /// Signed distance between two FCL bodies: the smallest surface distance, or minus the deepest
 /// penetration when they overlap (PyBullet getClosestPoints' distance).
@@ -183,6 +206,7 @@ class BedBathingTask final : public Task {
   Eigen::VectorXd arm_target_;
   std::vector<Eigen::Isometry3d> tool_poses_;
   std::vector<Eigen::Vector3d> contacts_;
+  std::vector<ManifoldContact> manifold_contacts_;
 };
 
 }  // namespace assistive_sim

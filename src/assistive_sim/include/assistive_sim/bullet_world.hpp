@@ -33,6 +33,16 @@ struct ColliderTag {
   int link = -1;
 };
 
+/// One point of Bullet's persistent contact manifolds after the last step (what PyBullet's
+/// getContactPoints returns), oriented from the collider of entity a to that of entity b.
+struct ManifoldContact {
+  ColliderTag a, b;
+  int child_a = -1, child_b = -1;  // index of the touching child shape in a compound, else -1
+  Eigen::Vector3d on_a = Eigen::Vector3d::Zero(), on_b = Eigen::Vector3d::Zero();  // world
+  double distance = 0.0;  // m, signed: < 0 penetrating; points are kept up to Bullet's contact
+                          // breaking threshold, so a few small positive distances remain
+};
+
 class World {
  public:
   explicit World(const WorldConfig& config);
@@ -54,6 +64,10 @@ class World {
   /// Sum over contact points (after the last step) of the normal force, N, between colliders of
   /// entity `a` and colliders of entity `b`.
   double normal_force_between(int entity_a, int entity_b) const;
+
+  /// Every manifold point (after the last step) between colliders of entity `a` and colliders of
+  /// entity `b`, a's side first, in manifold order. Overwrites `out`.
+  void contacts_between(int entity_a, int entity_b, std::vector<ManifoldContact>& out) const;
 
   static void tag(btCollisionObject& object, ColliderTag tag);
   static ColliderTag tag_of(const btCollisionObject& object);

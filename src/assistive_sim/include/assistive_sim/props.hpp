@@ -51,6 +51,10 @@ Eigen::Isometry3d spoon_bowl_frame();
 /// (wiper.urdf: 1, which makes the wrist motors, force 1, slow to turn it).
 LinkDescription wiper(double link_inertia);
 
+/// Index of the cloth box among wiper()'s collision shapes (handle, plate, cloth): the child of
+/// the wiper's Bullet compound that wipes.
+constexpr int kWiperClothShape = 2;
+
 /// The cloth's frame (wiper.urdf link 1) in the wiper's tool frame: its centre, axes unrotated.
 Eigen::Isometry3d wiper_cloth_frame();
 
