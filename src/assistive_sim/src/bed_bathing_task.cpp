@@ -404,13 +404,13 @@ double BedBathingTask::step(const Eigen::VectorXd& action, Eigen::VectorXd& obse
   const FclBody& human = human_colliders_[sex_]->fcl;
   tool_poses_.assign(1, tool);
   wiper_fcl_.set_link_poses(tool_poses_);
-  tool_poses_[0] = tool * props::wiper_cloth_frame();
-  cloth_fcl_.set_link_poses(tool_poses_);
   if (c.cloth_contact_source == ClothContactSource::kManifold) {
     world.contacts_between(kTool, kHuman, manifold_contacts_);
     manifold_cloth_points(manifold_contacts_, props::kWiperClothShape, c.cloth_contact_distance,
                           contacts_);
   } else {
+    tool_poses_[0] = tool * props::wiper_cloth_frame();
+    cloth_fcl_.set_link_poses(tool_poses_);
     const std::optional<ContactPatch> patch =
         c.cloth_contact_source == ClothContactSource::kPatch
             ? std::optional<ContactPatch>(c.cloth_contact_patch)

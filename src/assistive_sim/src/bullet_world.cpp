@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace assistive_sim {
 namespace {
@@ -185,14 +186,18 @@ void World::contacts_between(int entity_a, int entity_b, std::vector<ManifoldCon
     if (!forward && !(tag0.entity == entity_b && tag1.entity == entity_a)) continue;
     for (int c = 0; c < manifold->getNumContacts(); ++c) {
       const btManifoldPoint& point = manifold->getContactPoint(c);
-      ManifoldContact contact;
-      contact.a = forward ? tag0 : tag1;
-      contact.b = forward ? tag1 : tag0;
-      contact.child_a = forward ? point.m_index0 : point.m_index1;
-      contact.child_b = forward ? point.m_index1 : point.m_index0;
-      contact.on_a = from_bullet(forward ? point.getPositionWorldOnA() : point.getPositionWorldOnB());
-      contact.on_b = from_bullet(forward ? point.getPositionWorldOnB() : point.getPositionWorldOnA());
-      contact.distance = point.getDistance();
+      ManifoldContact contact{tag0,
+                              tag1,
+                              point.m_index0,
+                              point.m_index1,
+                              from_bullet(point.getPositionWorldOnA()),
+                              from_bullet(point.getPositionWorldOnB()),
+                              point.getDistance()};
+      if (!forward) {
+        std::swap(contact.a, contact.b);
+        std::swap(contact.child_a, contact.child_b);
+        std::swap(contact.on_a, contact.on_b);
+      }
       out.push_back(contact);
     }
   }

@@ -176,7 +176,6 @@ LinkDescription wiper(double link_inertia) {
   link.collision.push_back(Shape::box(kWiperHandle, at(0, 0, -0.01)));
   link.collision.push_back(Shape::box(kWiperPlate, at(0, 0, -0.035)));
   link.collision.push_back(Shape::box(kWiperCloth, wiper_cloth_frame()));
-  static_assert(kWiperClothShape == 2, "the cloth is the third shape");
   // Each link's inertia about its own centre plus its offset from the common centre of mass.
   const double centre_z = (-0.01 - 0.035 - 0.039) / 3.0;
   link.com_frame = at(0, 0, centre_z);

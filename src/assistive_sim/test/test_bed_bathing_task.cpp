@@ -44,6 +44,14 @@ TEST(WiperTest, InertiaIsTheThreeUrdfLinksAboutTheirCommonCentreOfMass) {
   EXPECT_THROW(props::wiper(0.0), std::invalid_argument);
 }
 
+TEST(WiperTest, TheClothIsTheShapeNamedByKWiperClothShape) {
+  const LinkDescription wiper = props::wiper(1.0);
+  ASSERT_GT(static_cast<int>(wiper.collision.size()), props::kWiperClothShape);
+  const Shape& cloth = wiper.collision[static_cast<std::size_t>(props::kWiperClothShape)];
+  EXPECT_TRUE(cloth.origin.isApprox(props::wiper_cloth_frame()));
+  EXPECT_EQ(cloth.box_size, props::wiper_cloth().collision.front().box_size);
+}
+
 TEST_F(BedBathingTaskTest, ObservationFollowsTheReferenceTwentyFourEntryLayout) {
   BedBathingTask task(assets_);
   EXPECT_EQ(task.observation_size(), 24);
