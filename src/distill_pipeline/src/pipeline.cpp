@@ -4,6 +4,7 @@
 #include <chrono>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <yaml-cpp/yaml.h>
 
 #include "distill_pipeline/stages.hpp"
@@ -16,28 +17,68 @@ struct Stage {
   std::string name;
   std::function<std::vector<std::string>(const StageContext&)> run;
   std::vector<std::string> resume_state;  // checkpoints an interrupted run continues from
-  // The config sections this stage adds to its upstream stages' inputs; empty: not reusable
-  // from another run (the report names the run's preset and is cheap to write).
+  // The config sections this stage reads itself; empty: not reusable from another run (the
+  // report names the run's preset and is cheap to write).
   std::vector<std::string> sections;
   // Fields of those sections that only later stages read ("section.field").
   std::vector<std::string> read_later;
+  // The earlier stages whose outputs it reads: it runs again whenever one of them does.
+  std::vector<std::string> needs;
 };
 
 const std::vector<Stage>& stages() {
   using namespace run_files;
   static const std::vector<Stage> table = {
-      {"ppo", run_ppo_stage, {kPpoCheckpoint}, {"task", "seed", "env", "ppo"}, {}},
-      {"collect", run_collect_stage, {}, {"collect"}, {}},
-      {"filter", run_filter_stage, {}, {"filter"}, {}},
-      {"bc", run_bc_stage, {}, {"bc"}, {}},  // before ddpm: ddpm ablations reuse it
+      {"ppo", run_ppo_stage, {kPpoCheckpoint}, {"task", "seed", "env", "ppo"}, {}, {}},
+      {"collect", run_collect_stage, {}, {"collect"}, {}, {"ppo"}},
+      {"filter", run_filter_stage, {}, {"filter"}, {}, {"ppo", "collect"}},
+      {"bc", run_bc_stage, {}, {"bc"}, {}, {"filter"}},
       {"ddpm",
        run_ddpm_stage,
        {kDdpmCheckpoint, kDdpmLoss},
        {"ddpm"},
-       {"ddpm.sampler", "ddpm.inference_steps"}},  // eval's choice: training does not use them
-      {"eval", run_eval_stage, {}, {"eval"}, {}},
-      {"report", run_report_stage, {}, {}, {}}};
+       {"ddpm.sampler", "ddpm.inference_steps"},  // eval's choice: training does not use them
+       {"filter"}},
+      {"eval", run_eval_stage, {}, {"eval"}, {}, {"ppo", "bc", "ddpm"}},
+      {"report", run_report_stage, {}, {}, {}, {"ppo", "collect", "filter", "bc", "ddpm", "eval"}}};
   return table;
+}
+
+const Stage& stage_named(const std::string& name) {
+  const auto& table = stages();
+  const auto found =
+      std::find_if(table.begin(), table.end(), [&](const Stage& s) { return s.name == name; });
+  if (found == table.end()) throw std::logic_error("pipeline: no stage named '" + name + "'");
+  return *found;
+}
+
+// True if `stage` reads, directly or through other stages, the outputs of `upstream`.
+bool depends_on(const Stage& stage, const std::string& upstream) {
+  for (const std::string& need : stage.needs) {
+    if (need == upstream || depends_on(stage_named(need), upstream)) return true;
+  }
+  return false;
+}
+
+// The config sections a stage's outputs are a function of: its own and those of every stage it
+// depends on, in pipeline order.
+std::vector<std::string> input_sections(const Stage& stage) {
+  std::vector<std::string> sections;
+  for (const Stage& other : stages()) {
+    if (&other == &stage || depends_on(stage, other.name)) {
+      sections.insert(sections.end(), other.sections.begin(), other.sections.end());
+    }
+  }
+  return sections;
+}
+
+// `stage` and every stage that depends on it.
+std::vector<std::string> with_dependents(const Stage& stage) {
+  std::vector<std::string> names;
+  for (const Stage& other : stages()) {
+    if (&other == &stage || depends_on(other, stage.name)) names.push_back(other.name);
+  }
+  return names;
 }
 
 // The YAML of `sections` of a canonical config, without the `ignored` "section.field"s.
@@ -53,25 +94,23 @@ std::string inputs_yaml(const YAML::Node& config, const std::vector<std::string>
   return out;
 }
 
-// Copies into `run` the finished stages of the run at `source` whose inputs (the config
-// sections of the stage and of every stage before it) are this run's, up to the first that
-// differs or is unfinished there.
+// Copies into `run` the stages finished at `source` whose inputs (the config sections of the
+// stage and of every stage it depends on) are this run's: an ablation of one section reruns only
+// the stages that read it, directly or through their inputs.
 void reuse_stages(const std::filesystem::path& source_root, const PipelineConfig& config,
                   RunDirectory& run, std::ostream& log) {
   const RunDirectory source = RunDirectory::open_existing(source_root);
   const YAML::Node ours = YAML::Load(to_yaml(config));
-  const YAML::Node theirs =
-      YAML::Load(to_yaml(load_pipeline_config(source.path("config.yaml"))));
-  std::vector<std::string> inputs;
+  const YAML::Node theirs = YAML::Load(to_yaml(load_pipeline_config(source.path("config.yaml"))));
   for (const Stage& stage : stages()) {
-    if (stage.sections.empty()) return;
-    inputs.insert(inputs.end(), stage.sections.begin(), stage.sections.end());
-    if (inputs_yaml(ours, inputs, stage.read_later) !=
-            inputs_yaml(theirs, inputs, stage.read_later) ||
-        !source.finished(stage.name)) {
-      return;
+    if (stage.sections.empty() || run.finished(stage.name) || !source.finished(stage.name)) {
+      continue;
     }
-    if (run.finished(stage.name)) continue;
+    const std::vector<std::string> inputs = input_sections(stage);
+    if (inputs_yaml(ours, inputs, stage.read_later) !=
+        inputs_yaml(theirs, inputs, stage.read_later)) {
+      continue;
+    }
     const auto record = std::find_if(source.stages().begin(), source.stages().end(),
                                      [&](const StageRecord& r) { return r.name == stage.name; });
     std::vector<std::string> outputs;
@@ -81,7 +120,7 @@ void reuse_stages(const std::filesystem::path& source_root, const PipelineConfig
                                  std::filesystem::copy_options::overwrite_existing);
       outputs.push_back(relative);
     }
-    run.invalidate_from(stage.name);
+    run.invalidate(with_dependents(stage));
     run.mark_finished(stage.name, outputs, record->seconds);
     log << "[" << stage.name << "] reused from " << source_root.string() << std::endl;
   }
@@ -127,17 +166,20 @@ void run_pipeline(const RunRequest& request) {
   RunDirectory run(request.out, to_yaml(request.config), request.overwrite);
   if (!request.reuse_from.empty()) reuse_stages(request.reuse_from, request.config, run, log);
   const StageContext context{request, request.config, run, log};
-  bool upstream_ran = false;  // once a stage runs, every later stage's inputs may have changed
+  std::vector<std::string> ran;  // a stage whose input ran again has new inputs
   for (const Stage& stage : stages()) {
-    if (!upstream_ran && run.finished(stage.name)) {
+    const bool input_ran = std::any_of(stage.needs.begin(), stage.needs.end(), [&](const auto& n) {
+      return std::find(ran.begin(), ran.end(), n) != ran.end();
+    });
+    if (!input_ran && run.finished(stage.name)) {
       log << "[" << stage.name << "] finished earlier; skipped" << std::endl;
     } else {
-      run.invalidate_from(stage.name);
+      run.invalidate(with_dependents(stage));
       // A checkpoint continues an interrupted stage only if its inputs are the ones it began with.
-      if (upstream_ran) {
+      if (input_ran) {
         for (const std::string& file : stage.resume_state) std::filesystem::remove(run.path(file));
       }
-      upstream_ran = true;
+      ran.push_back(stage.name);
       log << "[" << stage.name << "] starting" << std::endl;
       const auto start = std::chrono::steady_clock::now();
       const std::vector<std::string> outputs = stage.run(context);

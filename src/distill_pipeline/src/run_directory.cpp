@@ -138,11 +138,12 @@ void RunDirectory::mark_finished(const std::string& stage, const std::vector<std
   write_manifest();
 }
 
-void RunDirectory::invalidate_from(const std::string& stage) {
-  const auto found = std::find_if(stages_.begin(), stages_.end(),
-                                  [&](const StageRecord& r) { return r.name == stage; });
-  if (found == stages_.end()) return;
-  stages_.erase(found, stages_.end());
+void RunDirectory::invalidate(const std::vector<std::string>& stages) {
+  const auto named = [&](const StageRecord& r) {
+    return std::find(stages.begin(), stages.end(), r.name) != stages.end();
+  };
+  if (std::none_of(stages_.begin(), stages_.end(), named)) return;
+  stages_.erase(std::remove_if(stages_.begin(), stages_.end(), named), stages_.end());
   write_manifest();
 }
 

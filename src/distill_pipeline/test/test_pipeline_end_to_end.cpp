@@ -47,9 +47,9 @@ TEST(PipelineEndToEnd, TinyPresetRunsEveryStageAndLeavesReportAndDatasets) {
     EXPECT_THAT(log.str(), testing::HasSubstr("[" + stage + "] starting"));
   }
   for (const char* file :
-       {files::kPpoPolicy, files::kPpoLog, files::kRollouts, files::kSuccesses,
-        files::kBcPolicy, files::kBcLoss, files::kDdpmCheckpoint, files::kEpisodes, files::kReportMarkdown, files::kReportJson,
-        "eval/success_rates.svg", "config.yaml", "manifest.json"}) {
+       {files::kPpoPolicy, files::kPpoLog, files::kRollouts, files::kSuccesses, files::kBcPolicy,
+        files::kBcLoss, files::kDdpmCheckpoint, files::kEpisodes, files::kReportMarkdown,
+        files::kReportJson, "eval/success_rates.svg", "config.yaml", "manifest.json"}) {
     EXPECT_TRUE(std::filesystem::is_regular_file(out / file)) << file;
   }
   const nlohmann::json manifest = nlohmann::json::parse(read_file(out / "manifest.json"));
@@ -92,8 +92,8 @@ TEST(PipelineEndToEnd, TinyPresetRunsEveryStageAndLeavesReportAndDatasets) {
     EXPECT_THAT(read_file(out / files::kReportMarkdown), testing::HasSubstr("](" + path + ")"));
     const eval::Image sheet = eval::read_png(out / "eval" / path);
     EXPECT_EQ(sheet.width, 4 + 6 * (320 + 4)) << path;
-    const std::string recording = "eval/recordings/" +
-                                  std::filesystem::path(path).stem().string() + ".json";
+    const std::string recording =
+        "eval/recordings/" + std::filesystem::path(path).stem().string() + ".json";
     EXPECT_TRUE(std::filesystem::is_regular_file(out / recording)) << recording;
   }
 
@@ -148,15 +148,16 @@ TEST(PipelineEndToEnd, ResumingAfterInterruptionsGivesTheUninterruptedResults) {
   // diffusion checkpoint and loss log, same episodes for every policy.
   EXPECT_EQ(dataset_contents(resumed / files::kSuccesses),
             dataset_contents(reference / files::kSuccesses));
-  EXPECT_EQ(read_file(resumed / files::kDdpmCheckpoint), read_file(reference / files::kDdpmCheckpoint));
+  EXPECT_EQ(read_file(resumed / files::kDdpmCheckpoint),
+            read_file(reference / files::kDdpmCheckpoint));
   EXPECT_EQ(read_file(resumed / files::kDdpmLoss), read_file(reference / files::kDdpmLoss));
   EXPECT_EQ(read_file(resumed / files::kBcPolicy), read_file(reference / files::kBcPolicy));
   const std::string resumed_csv = read_file(resumed / files::kEpisodes);
   const std::string reference_csv = read_file(reference / files::kEpisodes);
-  for (const char* policy : {distill_pipeline::policy_names::kPpoStochastic,
-                             distill_pipeline::policy_names::kPpoDeterministic,
-                             distill_pipeline::policy_names::kDiffusion,
-                             distill_pipeline::policy_names::kMlpBc}) {
+  for (const char* policy :
+       {distill_pipeline::policy_names::kPpoStochastic,
+        distill_pipeline::policy_names::kPpoDeterministic,
+        distill_pipeline::policy_names::kDiffusion, distill_pipeline::policy_names::kMlpBc}) {
     const std::string rows = rows_of(resumed_csv, policy);
     EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), request.config.eval.episodes) << policy;
     EXPECT_EQ(rows, rows_of(reference_csv, policy)) << policy;
@@ -201,7 +202,27 @@ TEST(PipelineEndToEnd, AnAblationOfTheDdpmSectionReusesPpoAndTheDataOfAnotherRun
   distill_pipeline::run_pipeline(sampled);
   EXPECT_THAT(sampled_log.str(), testing::HasSubstr("[ddpm] reused from"));
   EXPECT_THAT(sampled_log.str(), testing::HasSubstr("[eval] starting"));
-  EXPECT_EQ(read_file(resampled / files::kDdpmCheckpoint), read_file(base / files::kDdpmCheckpoint));
+  EXPECT_EQ(read_file(resampled / files::kDdpmCheckpoint),
+            read_file(base / files::kDdpmCheckpoint));
+
+  // The baseline's section is read by bc and eval only: the diffusion policy is reused.
+  const auto rebaselined = scratch_dir("reuse_rebaselined");
+  distill_pipeline::RunRequest baseline = tiny_request(rebaselined);
+  ASSERT_TRUE(baseline.config.bc.has_value());
+  baseline.config.bc->epochs += 1;
+  baseline.reuse_from = base;
+  std::ostringstream baseline_log;
+  baseline.log = &baseline_log;
+  distill_pipeline::run_pipeline(baseline);
+  for (const char* stage : {"ppo", "collect", "filter", "ddpm"}) {
+    EXPECT_THAT(baseline_log.str(), testing::HasSubstr("[" + std::string(stage) + "] reused from"));
+  }
+  for (const char* stage : {"bc", "eval"}) {
+    EXPECT_THAT(baseline_log.str(), testing::HasSubstr("[" + std::string(stage) + "] starting"));
+  }
+  EXPECT_EQ(read_file(rebaselined / files::kDdpmCheckpoint),
+            read_file(base / files::kDdpmCheckpoint));
+  EXPECT_NE(read_file(rebaselined / files::kBcLoss), read_file(base / files::kBcLoss));
 
   // Another seed changes PPO's inputs: nothing is reused.
   const auto reseeded = scratch_dir("reuse_reseeded");
@@ -214,7 +235,8 @@ TEST(PipelineEndToEnd, AnAblationOfTheDdpmSectionReusesPpoAndTheDataOfAnotherRun
   distill_pipeline::run_pipeline(other);
   EXPECT_THAT(other_log.str(), testing::Not(testing::HasSubstr("reused")));
   EXPECT_THAT(other_log.str(), testing::HasSubstr("[ppo] starting"));
-  for (const auto& dir : {base, ablation, resampled, reseeded}) std::filesystem::remove_all(dir);
+  for (const auto& dir : {base, ablation, resampled, rebaselined, reseeded})
+    std::filesystem::remove_all(dir);
 }
 
 TEST(PipelineEndToEnd, AnUnreadableCheckpointIsReportedByNameWithStatusTwo) {

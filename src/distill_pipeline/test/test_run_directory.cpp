@@ -79,14 +79,20 @@ TEST(RunDirectory, RefusesANonEmptyDirectoryThatIsNoRun) {
   std::filesystem::remove_all(root);
 }
 
-TEST(RunDirectory, InvalidatingAStageForgetsItAndEveryLaterOne) {
+TEST(RunDirectory, InvalidatingForgetsExactlyTheNamedStages) {
   const auto root = fresh_run("invalidate");
   distill_pipeline::RunDirectory run(root, "a\n", false);
-  for (const char* stage : {"ppo", "collect", "filter"}) run.mark_finished(stage, {}, 0.0);
-  run.invalidate_from("collect");
+  for (const char* stage : {"ppo", "collect", "filter", "bc"}) run.mark_finished(stage, {}, 0.0);
+  run.invalidate({"collect", "bc"});
   EXPECT_TRUE(run.finished("ppo"));
   EXPECT_FALSE(run.finished("collect"));
-  EXPECT_FALSE(run.finished("filter"));
+  EXPECT_TRUE(run.finished("filter"));
+  EXPECT_FALSE(run.finished("bc"));
+  // The manifest on disk says the same.
+  const distill_pipeline::RunDirectory reopened =
+      distill_pipeline::RunDirectory::open_existing(root);
+  EXPECT_TRUE(reopened.finished("filter"));
+  EXPECT_FALSE(reopened.finished("collect"));
   std::filesystem::remove_all(root);
 }
 

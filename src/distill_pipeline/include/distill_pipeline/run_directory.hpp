@@ -38,8 +38,8 @@ class RunDirectory {
   /// manifest atomically. Throws std::runtime_error if an output is missing.
   void mark_finished(const std::string& stage, const std::vector<std::string>& outputs,
                      double seconds);
-  /// Forgets `stage` and every stage recorded after it (their inputs are about to change).
-  void invalidate_from(const std::string& stage);
+  /// Forgets the named stages (their inputs are about to change); others keep their records.
+  void invalidate(const std::vector<std::string>& stages);
 
   const std::vector<StageRecord>& stages() const { return stages_; }
 
