@@ -74,22 +74,22 @@ TEST(PipelineConfig, PaperAndEveningPresetsCarryThePapersBudgets) {
   }
 }
 
-TEST(PipelineConfig, EveryShippedAblationLoadsAndKeepsTheEveningPresetsPpoAndEvaluation) {
-  const distill_pipeline::PipelineConfig evening = distill_pipeline::load_pipeline_config(
-      distill_pipeline::preset_path(kConfigDir, "feeding", "evening"));
+TEST(PipelineConfig, EveryShippedAblationLoadsAndKeepsItsTasksEveningPpoAndEvaluation) {
   int ablations = 0;
   for (const auto& entry : std::filesystem::directory_iterator(kConfigDir / "ablations")) {
     const distill_pipeline::PipelineConfig config =
         distill_pipeline::load_pipeline_config(entry.path());
+    const distill_pipeline::PipelineConfig evening = distill_pipeline::load_pipeline_config(
+        distill_pipeline::preset_path(kConfigDir, config.task, "evening"));
     // --reuse needs the evening run's PPO stage: same task, seed, env and ppo section.
-    EXPECT_EQ(config.task, evening.task) << entry.path();
+    EXPECT_EQ(entry.path().filename().string().rfind(config.task + "_", 0), 0u) << entry.path();
     EXPECT_EQ(config.seed, evening.seed) << entry.path();
     EXPECT_EQ(ppo::to_yaml(config.ppo), ppo::to_yaml(evening.ppo)) << entry.path();
     EXPECT_EQ(config.eval.episodes, evening.eval.episodes) << entry.path();
     EXPECT_EQ(config.eval.first_seed, evening.eval.first_seed) << entry.path();
     ++ablations;
   }
-  EXPECT_GE(ablations, 4);
+  EXPECT_GE(ablations, 9);
 }
 
 TEST(PipelineConfig, SetSeedMovesEveryDerivedSeed) {
