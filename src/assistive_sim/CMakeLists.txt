@@ -49,6 +49,7 @@ add_library(assistive_sim
   src/scripted_controller.cpp
   src/scripted_drinking_controller.cpp
   src/scripted_feeding_controller.cpp
+  src/seated_person.cpp
   src/static_body.cpp
   src/task_registry.cpp
   src/tool_ik_step.cpp

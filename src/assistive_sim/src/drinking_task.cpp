@@ -6,7 +6,6 @@
 #include <stdexcept>
 
 #include "assistive_sim/cup.hpp"
-#include "assistive_sim/observation.hpp"
 #include "assistive_sim/props.hpp"
 
 namespace assistive_sim {
@@ -69,13 +68,11 @@ DrinkingTask::DrinkingTask(std::shared_ptr<const DrinkingAssets> assets)
       ground_shapes_(assets_->ground, false),
       water_shapes_(assets_->water, true, 0.001, kParticlePadding),
       cup_proxy_shapes_(assets_->cup_only, false),
+      person_(assets_->humans),
       robot_collider_(assets_->robot),
       wheelchair_fcl_(assets_->wheelchair_fcl),
       cup_fcl_(assets_->cup_fcl),
       kinematics_data_(assets_->robot.kinematics) {
-  for (int s = 0; s < 2; ++s) {
-    human_colliders_[s] = std::make_unique<HumanColliders>(assets_->humans.rigs[s]);
-  }
   wheelchair_fcl_.set_link_poses(std::vector<Eigen::Isometry3d>(1, Eigen::Isometry3d::Identity()));
 }
 
@@ -91,7 +88,7 @@ SceneView DrinkingTask::scene_view() const {
   view.world = &scene_->world;
   // Entity order; the cup proxy (a kinematic copy of the cup) is not drawn.
   view.entity_categories = {"robot", "tool", "human", "furniture", "water", "ground", ""};
-  view.markers.push_back({"mouth", mouth_, 0.01});
+  view.markers.push_back({"mouth", person_.mouth(), 0.01});
   // Fixed, from the person's front-left, above: the robot, the cup and the face (as Feeding).
   view.camera.set = true;
   view.camera.eye = Eigen::Vector3d(1.6, -1.7, 1.5);
@@ -149,19 +146,8 @@ void DrinkingTask::build_scene(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
 
   // The person: as Feeding, the impairment, seated with the head drawn in U(+-30 deg).
-  sex_ = HumanRigs::draw(rng);
-  const HumanRig& human = assets_->humans.rigs[sex_];
-  HumanColliders& human_colliders = *human_colliders_[sex_];
-  impairment_ = draw_episode_impairment(
-      human, c.impairments,
-      std::vector<int>(human_model::kHeadJoints.begin(), human_model::kHeadJoints.end()), rng);
-  human_pose_ = human_model::seated_wheelchair_pose(human.body, impairment_.limits, rng);
-  tremor_ = TremorMotion(impairment_, human_pose_, c.gains.arm_kp, c.sub_steps);
-  iteration_ = 0;
-  human.link_poses(human_pose_, human_poses_);
-  human_colliders.fcl.set_link_poses(human_poses_);
-  head_ = human_poses_[human.link_of[human_model::link::kHead]];
-  mouth_ = human.landmark(human_model::Landmark::kMouth, human_poses_);
+  person_.draw(c.impairments, c.gains.arm_kp, c.sub_steps, rng);
+  const HumanColliders& human_colliders = person_.colliders();
   const double ground_friction = std::uniform_real_distribution<double>(0.025, 0.5)(rng);
 
   // Robot start pose: IK at (-0.2, -0.5, 1.1) + U(+-0.05)^3, Euler (0, pi/2, 0), rejecting
@@ -196,9 +182,9 @@ void DrinkingTask::build_scene(std::mt19937_64& rng) {
   scene_->wheelchair = std::make_unique<StaticBody>(world, assets_->wheelchair, wheelchair_shapes_,
                                                     kFurniture, kGroupStatic, static_mask);
   scene_->wheelchair->set_link_poses(identity);
-  scene_->human = std::make_unique<StaticBody>(world, human.description, human_colliders.bullet,
-                                               kHuman, kGroupStatic, static_mask);
-  scene_->human->set_link_poses(human_poses_);
+  scene_->human = std::make_unique<StaticBody>(
+      world, person_.rig().description, human_colliders.bullet, kHuman, kGroupStatic, static_mask);
+  scene_->human->set_link_poses(person_.link_poses());
   scene_->ground->set_friction(ground_friction);
 
   RobotSpawnOptions spawn;
@@ -245,17 +231,7 @@ double DrinkingTask::step(const Eigen::VectorXd& action, Eigen::VectorXd& observ
   MultiBodyInstance& robot = *scene_->robot;
 
   apply_arm_action(rig, robot, action, c.gains, arm_target_);
-  tremor_.set_targets(++iteration_);
-  const HumanRig& human = assets_->humans.rigs[sex_];
-  for (int s = 0; s < c.gains.frame_skip; ++s) {
-    move_trembling_person(tremor_, human, human_pose_, human_poses_, *scene_->human);
-    simulate_step();
-  }
-  if (tremor_.active()) {  // env.py update_targets: the mouth follows the head
-    human_colliders_[sex_]->fcl.set_link_poses(human_poses_);
-    head_ = human_poses_[human.link_of[human_model::link::kHead]];
-    mouth_ = human.landmark(human_model::Landmark::kMouth, human_poses_);
-  }
+  person_.control_step(c.gains.frame_skip, *scene_->human, [this] { simulate_step(); });
 
   const double robot_force = world.normal_force_between(kRobot, kHuman);
   cup_force_ = world.normal_force_between(kTool, kHuman);
@@ -272,11 +248,11 @@ double DrinkingTask::step(const Eigen::VectorXd& action, Eigen::VectorXd& observ
   cup_fcl_.set_link_poses(cup_poses_);
   ParticleRequest request;
   request.particle_radius = c.water_radius;
-  request.target = mouth_;
+  request.target = person_.mouth();
   request.target_radius = c.mouth_radius;
   request.container = &cup_fcl_;
   request.spill_distance = c.spill_distance;
-  request.human = &human_colliders_[sex_]->fcl;
+  request.human = &person_.colliders().fcl;
   request.held = &held_;
   const ParticleEvents events =
       scene_->water->evaluate(request, c.water_in_mouth_reward, c.water_spilled_reward);
@@ -289,7 +265,7 @@ double DrinkingTask::step(const Eigen::VectorXd& action, Eigen::VectorXd& observ
   preference.particle_speeds = events.arrival_speed;
   const double roll = cup::roll_of((cup * cup::frame_in_tool()).linear());
   info.reward_terms.clear();
-  info.reward_terms.push_back({"distance", -c.distance_weight * (mouth_ - top).norm()});
+  info.reward_terms.push_back({"distance", -c.distance_weight * (person_.mouth() - top).norm()});
   info.reward_terms.push_back({"action", -c.action_weight * action.norm()});
   info.reward_terms.push_back({"tilt", -c.cup_tilt_weight * std::abs(roll - M_PI / 2)});
   info.reward_terms.push_back({"water", c.drinking_reward_weight * events.reward});
@@ -305,18 +281,7 @@ double DrinkingTask::step(const Eigen::VectorXd& action, Eigen::VectorXd& observ
 }
 
 void DrinkingTask::observe(Eigen::VectorXd& observation) {
-  observation.resize(25);
-  const RobotRig& rig = assets_->robot;
-  const Eigen::Isometry3d to_robot = rig.base.inverse();
-  MultiBodyInstance& robot = *scene_->robot;
-  const Eigen::Isometry3d cup = to_robot * robot.link_pose(rig.tool_link);
-  write_pose(cup, observation, 0);
-  observation.segment<3>(7) = cup.translation() - to_robot * mouth_;
-  for (int a = 0; a < 7; ++a) {
-    observation[10 + a] = wrap_angle(robot.joint_position(rig.arm_joints[a]));
-  }
-  write_pose(to_robot * head_, observation, 17);
-  observation[24] = cup_force_;
+  observe_seated_person_task(assets_->robot, *scene_->robot, person_, cup_force_, observation);
 }
 
 }  // namespace assistive_sim

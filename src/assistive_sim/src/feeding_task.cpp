@@ -5,7 +5,6 @@
 #include <human_model/pose.hpp>
 #include <stdexcept>
 
-#include "assistive_sim/observation.hpp"
 #include "assistive_sim/props.hpp"
 
 namespace assistive_sim {
@@ -78,14 +77,12 @@ FeedingTask::FeedingTask(std::shared_ptr<const FeedingAssets> assets)
       bowl_shapes_(assets_->bowl, true),
       food_shapes_(assets_->food, true, 0.001, kParticlePadding),
       spoon_proxy_shapes_(assets_->spoon_only, false),
+      person_(assets_->humans),
       robot_collider_(assets_->robot),
       wheelchair_fcl_(assets_->wheelchair_fcl),
       table_fcl_(assets_->table_fcl),
       spoon_fcl_(assets_->spoon_fcl),
       kinematics_data_(assets_->robot.kinematics) {
-  for (int s = 0; s < 2; ++s) {
-    human_colliders_[s] = std::make_unique<HumanColliders>(assets_->humans.rigs[s]);
-  }
   const std::vector<Eigen::Isometry3d> identity(1, Eigen::Isometry3d::Identity());
   wheelchair_fcl_.set_link_poses(identity);
   table_fcl_.set_link_poses(identity);
@@ -103,7 +100,7 @@ SceneView FeedingTask::scene_view() const {
   view.world = &scene_->world;
   // Entity order; the spoon proxy (a kinematic copy of the spoon) is not drawn.
   view.entity_categories = {"robot", "tool", "human", "furniture", "bowl", "food", "ground", ""};
-  view.markers.push_back({"mouth", mouth_, 0.01});
+  view.markers.push_back({"mouth", person_.mouth(), 0.01});
   // Fixed, from the person's front-left above the table: the robot, spoon, bowl and face.
   view.camera.set = true;
   view.camera.eye = Eigen::Vector3d(1.6, -1.7, 1.5);
@@ -143,19 +140,8 @@ void FeedingTask::build_scene(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
 
   // The person: sex 50/50, the impairment, seated pose with the head drawn in U(+-30 deg).
-  sex_ = HumanRigs::draw(rng);
-  const HumanRig& human = assets_->humans.rigs[sex_];
-  HumanColliders& human_colliders = *human_colliders_[sex_];
-  impairment_ = draw_episode_impairment(
-      human, c.impairments,
-      std::vector<int>(human_model::kHeadJoints.begin(), human_model::kHeadJoints.end()), rng);
-  human_pose_ = human_model::seated_wheelchair_pose(human.body, impairment_.limits, rng);
-  tremor_ = TremorMotion(impairment_, human_pose_, c.gains.arm_kp, 1);
-  iteration_ = 0;
-  human.link_poses(human_pose_, human_poses_);
-  human_colliders.fcl.set_link_poses(human_poses_);
-  head_ = human_poses_[human.link_of[human_model::link::kHead]];
-  mouth_ = human.landmark(human_model::Landmark::kMouth, human_poses_);
+  person_.draw(c.impairments, c.gains.arm_kp, 1, rng);
+  const HumanColliders& human_colliders = person_.colliders();
 
   Eigen::Vector3d bowl_position(-0.15, -0.65, 0.75);  // feeding.py
   bowl_position.x() += c.bowl_jitter * unit(rng);
@@ -197,9 +183,9 @@ void FeedingTask::build_scene(std::mt19937_64& rng) {
   scene_->table = std::make_unique<StaticBody>(world, assets_->table, table_shapes_, kFurniture,
                                                kGroupStatic, static_mask);
   scene_->table->set_link_poses(identity);
-  scene_->human = std::make_unique<StaticBody>(world, human.description, human_colliders.bullet,
-                                               kHuman, kGroupStatic, static_mask);
-  scene_->human->set_link_poses(human_poses_);
+  scene_->human = std::make_unique<StaticBody>(
+      world, person_.rig().description, human_colliders.bullet, kHuman, kGroupStatic, static_mask);
+  scene_->human->set_link_poses(person_.link_poses());
   scene_->ground->set_friction(ground_friction);
 
   RobotSpawnOptions spawn;
@@ -255,17 +241,7 @@ double FeedingTask::step(const Eigen::VectorXd& action, Eigen::VectorXd& observa
 
   const RobotRig& rig = assets_->robot;
   apply_arm_action(rig, robot, action, c.gains, arm_target_);
-  tremor_.set_targets(++iteration_);
-  const HumanRig& human = assets_->humans.rigs[sex_];
-  for (int s = 0; s < c.gains.frame_skip; ++s) {
-    move_trembling_person(tremor_, human, human_pose_, human_poses_, *scene_->human);
-    simulate_step();
-  }
-  if (tremor_.active()) {  // env.py update_targets: the mouth follows the head
-    human_colliders_[sex_]->fcl.set_link_poses(human_poses_);
-    head_ = human_poses_[human.link_of[human_model::link::kHead]];
-    mouth_ = human.landmark(human_model::Landmark::kMouth, human_poses_);
-  }
+  person_.control_step(c.gains.frame_skip, *scene_->human, [this] { simulate_step(); });
 
   const double robot_force = world.normal_force_between(kRobot, kHuman);
   spoon_force_ = world.normal_force_between(kTool, kHuman);
@@ -276,15 +252,15 @@ double FeedingTask::step(const Eigen::VectorXd& action, Eigen::VectorXd& observa
   spoon_fcl_.set_link_poses(spoon_poses_);
   ParticleRequest request;
   request.particle_radius = c.food_radius;
-  request.target = mouth_;
+  request.target = person_.mouth();
   request.target_radius = c.mouth_radius;
   request.container = &spoon_fcl_;
   request.spill_distance = c.spill_distance;
-  request.human = &human_colliders_[sex_]->fcl;
+  request.human = &person_.colliders().fcl;
   const ParticleEvents food =
       scene_->food->evaluate(request, c.food_in_mouth_reward, c.food_spilled_reward);
 
-  const double distance = (mouth_ - spoon.translation()).norm();
+  const double distance = (person_.mouth() - spoon.translation()).norm();
   HumanPreferenceInputs preference;
   preference.end_effector_speed = robot.link_linear_velocity(rig.end_effector_link).norm();
   preference.nontarget_force = robot_force + spoon_force_;
@@ -307,18 +283,7 @@ double FeedingTask::step(const Eigen::VectorXd& action, Eigen::VectorXd& observa
 }
 
 void FeedingTask::observe(Eigen::VectorXd& observation) {
-  observation.resize(25);
-  const RobotRig& rig = assets_->robot;
-  const Eigen::Isometry3d to_robot = rig.base.inverse();
-  MultiBodyInstance& robot = *scene_->robot;
-  const Eigen::Isometry3d spoon = to_robot * robot.link_pose(rig.tool_link);
-  write_pose(spoon, observation, 0);
-  observation.segment<3>(7) = spoon.translation() - to_robot * mouth_;
-  for (int a = 0; a < 7; ++a) {
-    observation[10 + a] = wrap_angle(robot.joint_position(rig.arm_joints[a]));
-  }
-  write_pose(to_robot * head_, observation, 17);
-  observation[24] = spoon_force_;
+  observe_seated_person_task(assets_->robot, *scene_->robot, person_, spoon_force_, observation);
 }
 
 }  // namespace assistive_sim

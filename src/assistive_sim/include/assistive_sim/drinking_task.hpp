@@ -8,9 +8,9 @@
 #include "assistive_sim/bullet_shapes.hpp"
 #include "assistive_sim/human_preferences.hpp"
 #include "assistive_sim/human_rig.hpp"
-#include "assistive_sim/impairment.hpp"
 #include "assistive_sim/particle_set.hpp"
 #include "assistive_sim/robot_rig.hpp"
+#include "assistive_sim/seated_person.hpp"
 #include "assistive_sim/static_body.hpp"
 #include "assistive_sim/task.hpp"
 
@@ -77,8 +77,8 @@ class DrinkingTask final : public Task {
 
   /// Read access for tests and the scripted controller (valid after reset()).
   const DrinkingAssets& assets() const { return *assets_; }
-  Eigen::Vector3d mouth_position() const { return mouth_; }
-  const human_model::Impairment& impairment() const { return impairment_.impairment; }
+  Eigen::Vector3d mouth_position() const { return person_.mouth(); }
+  const human_model::Impairment& impairment() const { return person_.impairment().impairment; }
   Eigen::Isometry3d cup_pose() const;  // the tool base frame, world
   Eigen::Vector3d cup_top_centre() const;
   Eigen::Vector3d cup_bottom_centre() const;
@@ -101,20 +101,12 @@ class DrinkingTask final : public Task {
 
   std::shared_ptr<const DrinkingAssets> assets_;
   BulletShapes robot_shapes_, wheelchair_shapes_, ground_shapes_, water_shapes_, cup_proxy_shapes_;
-  std::unique_ptr<HumanColliders> human_colliders_[2];
+  SeatedPerson person_;  // both sexes' colliders; the episode's person
   RobotCollider robot_collider_;
   FclBody wheelchair_fcl_, cup_fcl_;
   jaco_model::Data kinematics_data_;
   std::unique_ptr<Scene> scene_;
 
-  int sex_ = 0;
-  EpisodeImpairment impairment_;
-  TremorMotion tremor_;
-  human_model::Configuration human_pose_;
-  long iteration_ = 0;  // control steps since reset
-  std::vector<Eigen::Isometry3d> human_poses_;
-  Eigen::Vector3d mouth_ = Eigen::Vector3d::Zero();
-  Eigen::Isometry3d head_ = Eigen::Isometry3d::Identity();
   bool start_pose_collision_free_ = false;
   double cup_force_ = 0.0;
   Eigen::VectorXd arm_target_;

@@ -8,9 +8,9 @@
 #include "assistive_sim/bullet_shapes.hpp"
 #include "assistive_sim/human_preferences.hpp"
 #include "assistive_sim/human_rig.hpp"
-#include "assistive_sim/impairment.hpp"
 #include "assistive_sim/particle_set.hpp"
 #include "assistive_sim/robot_rig.hpp"
+#include "assistive_sim/seated_person.hpp"
 #include "assistive_sim/static_body.hpp"
 #include "assistive_sim/task.hpp"
 
@@ -77,8 +77,8 @@ class FeedingTask final : public Task {
 
   /// Read access for tests and the scripted controller (valid after reset()).
   const FeedingAssets& assets() const { return *assets_; }
-  Eigen::Vector3d mouth_position() const { return mouth_; }
-  const human_model::Impairment& impairment() const { return impairment_.impairment; }
+  Eigen::Vector3d mouth_position() const { return person_.mouth(); }
+  const human_model::Impairment& impairment() const { return person_.impairment().impairment; }
   Eigen::Isometry3d spoon_pose() const;
   std::vector<Eigen::Vector3d> food_positions() const;
   bool start_pose_collision_free() const { return start_pose_collision_free_; }
@@ -97,21 +97,13 @@ class FeedingTask final : public Task {
   // Per-env shapes, built once and reused by every episode.
   BulletShapes robot_shapes_, wheelchair_shapes_, table_shapes_, ground_shapes_, bowl_shapes_,
       food_shapes_, spoon_proxy_shapes_;
-  std::unique_ptr<HumanColliders> human_colliders_[2];
+  SeatedPerson person_;  // both sexes' colliders; the episode's person
   RobotCollider robot_collider_;
   FclBody wheelchair_fcl_, table_fcl_, spoon_fcl_;
   jaco_model::Data kinematics_data_;
   std::unique_ptr<Scene> scene_;  // rebuilt by every reset, so episodes never share solver state
 
   // Episode state, written by reset() and step().
-  int sex_ = 0;                                 // index into assets_->humans
-  EpisodeImpairment impairment_;
-  TremorMotion tremor_;
-  human_model::Configuration human_pose_;
-  long iteration_ = 0;                          // control steps since reset
-  std::vector<Eigen::Isometry3d> human_poses_;  // (human links) world
-  Eigen::Vector3d mouth_ = Eigen::Vector3d::Zero();
-  Eigen::Isometry3d head_ = Eigen::Isometry3d::Identity();
   bool start_pose_collision_free_ = false;
   double spoon_force_ = 0.0;
   // Scratch buffers, reused every step.
