@@ -29,6 +29,7 @@ add_library(assistive_sim
   src/base_placement.cpp
   src/bed_bathing_task.cpp
   src/bed_scene.cpp
+  src/bed_task_episode.cpp
   src/body_description.cpp
   src/bullet_shapes.cpp
   src/bullet_world.cpp

@@ -166,21 +166,16 @@ void ArmManipulationTask::update_human_poses() {
 void ArmManipulationTask::reset(std::uint64_t seed, Eigen::VectorXd& observation) {
   const ArmManipulationConfig& c = assets_->config;
   std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
 
   // The person: sex, impairment ('no_tremor'), the supine pose with its joint noise.
-  sex_ = HumanRigs::draw(rng);
+  const SupinePersonDraw drawn = draw_supine_person(
+      assets_->humans, c.impairments, human_model::arm_manipulation_base_position(), rng);
+  sex_ = drawn.sex;
+  impairment_ = drawn.impairment;
   const HumanRig& rig = assets_->humans.rigs[sex_];
   const ArmManipulationAssets::Person& person = assets_->persons[sex_];
-  human_model::ImpairmentRequest impairment_request;
-  impairment_request.choices = c.impairments;
-  impairment_request.controllable_joints.assign(human_model::kRightArmJoints.begin(),
-                                                human_model::kRightArmJoints.end());
-  impairment_ = human_model::draw_impairment(impairment_request, rng);
-  const human_model::JointLimits limits =
-      human_model::scaled_limits(rig.body, impairment_.limit_scale);
-  const human_model::Configuration pose = human_model::supine_bed_pose(
-      rig.body, limits, human_model::arm_manipulation_base_position(), rng);
+  const human_model::JointLimits& limits = drawn.limits;
+  const human_model::Configuration& pose = drawn.pose;
 
   // 100 steps at gravity -1 with the motors off, bed friction 5 (a world of its own).
   BedSceneConfig bed;
@@ -251,34 +246,22 @@ void ArmManipulationTask::reset(std::uint64_t seed, Eigen::VectorXd& observation
 
   // The robot: base-pose search on the start pose and the arm landmarks (§2.3, §2.4).
   const RobotRig& robot_rig = assets_->robot;
-  BasePlacementRequest request;
-  request.frame = robot_rig.ik_frame;
-  request.q_seed = robot_rig.nominal_kinematics_q();
-  request.nominal_position = robot_rig.base.translation();
-  request.candidates = c.base_candidates;
-  request.start_pose = robot_rig.ik_target;
-  request.start_pose.translation() = c.start_position;
-  for (int a = 0; a < 3; ++a) request.start_pose.translation()[a] += c.start_jitter * unit(rng);
   using human_model::Landmark;
+  std::vector<Eigen::Vector3d> goals;
   for (Landmark goal :
        {Landmark::kRightWrist, Landmark::kWaist, Landmark::kRightElbow, Landmark::kStomach}) {
-    request.goals.push_back(rig.landmark(goal, human_poses_));
+    goals.push_back(rig.landmark(goal, human_poses_));
   }
-  request.seed = rng();
-  find_base_placement(robot_rig.kinematics, kinematics_data_, request, base_);
+  place_robot_by_the_bed(robot_rig, kinematics_data_, c.base_candidates, c.start_position,
+                         c.start_jitter, std::move(goals), rng, base_);
   scene_->furniture->add_nightstand(base_.offset);
 
-  Eigen::VectorXd robot_q =
-      Eigen::VectorXd::Zero(static_cast<Eigen::Index>(robot_rig.body.joints.size()));
-  robot_rig.kinematics_to_robot(base_.q_start, robot_q);
-  for (int finger : robot_rig.finger_joints) robot_q[finger] = robot_rig.finger_opening;
   RobotSpawnOptions spawn;
-  spawn.base = base_.base;
   spawn.entity = kRobot;
   spawn.tool_entity = kTool;
   spawn.collision_group = kGroupRobot;
   spawn.collision_mask = kMaskAll;
-  scene_->robot = spawn_robot(world, robot_rig, robot_shapes_, robot_q, spawn, c.gains);
+  scene_->robot = spawn_placed_robot(world, robot_rig, robot_shapes_, base_, spawn, c.gains);
 
   best_score_ = arm_score(landmark(Landmark::kRightElbow), landmark(Landmark::kStomach),
                           landmark(Landmark::kRightWrist), landmark(Landmark::kWaist));

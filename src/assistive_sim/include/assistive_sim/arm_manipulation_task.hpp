@@ -8,6 +8,7 @@
 #include <random>
 
 #include "assistive_sim/base_placement.hpp"
+#include "assistive_sim/bed_task_episode.hpp"
 #include "assistive_sim/bed_scene.hpp"
 #include "assistive_sim/human_preferences.hpp"
 #include "assistive_sim/human_rig.hpp"
