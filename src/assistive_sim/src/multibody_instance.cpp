@@ -1,7 +1,9 @@
 #include "assistive_sim/multibody_instance.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace assistive_sim {
 namespace {
@@ -50,6 +52,18 @@ MultiBodyInstance::MultiBodyInstance(World& world, const BodyDescription& body,
                                   : Eigen::Vector3d::Constant(1e-6 * options.massless_link_mass);
     return to_bullet(Eigen::Vector3d(i.cwiseMax(1e-9)));
   };
+  welded_angle_.assign(body.joints.size(), std::numeric_limits<double>::quiet_NaN());
+  for (const auto& [joint, angle] : options.welded_joints) {
+    const bool hinge = joint >= 0 && joint < num_links &&
+                       (body.joints[joint].type == JointType::kRevolute ||
+                        body.joints[joint].type == JointType::kContinuous);
+    if (!hinge || !std::isfinite(angle)) {
+      throw std::invalid_argument("MultiBodyInstance: welded_joints: joint " +
+                                  std::to_string(joint) + " of '" + body.name +
+                                  "' is no hinge or its angle is not finite");
+    }
+    welded_angle_[joint] = angle;
+  }
   const LinkDescription& root = body.links[0];
   multibody_ = std::make_unique<btMultiBody>(num_links, options.fixed_base ? 0.0 : mass_of(root),
                                              inertia_of(root), options.fixed_base, false);
@@ -59,8 +73,12 @@ MultiBodyInstance::MultiBodyInstance(World& world, const BodyDescription& body,
     const LinkDescription& child = body.links[j + 1];
     const Eigen::Isometry3d& parent_com = body.links[joint.parent_link].com_frame;
     const Eigen::Isometry3d& child_com = child.com_frame;
+    const bool welded = is_welded(j);
+    const Eigen::Matrix3d at_weld =
+        welded ? Eigen::AngleAxisd(welded_angle_[j], joint.axis).toRotationMatrix()
+               : Eigen::Matrix3d::Identity();
     const Eigen::Matrix3d parent_to_child =
-        parent_com.linear().transpose() * joint.origin.linear() * child_com.linear();
+        parent_com.linear().transpose() * joint.origin.linear() * at_weld * child_com.linear();
     const btQuaternion rot_parent_to_this = to_bullet_rotation(parent_to_child.transpose());
     const btVector3 parent_com_to_pivot =
         to_bullet(Eigen::Vector3d(parent_com.inverse() * joint.origin.translation()));
@@ -68,7 +86,7 @@ MultiBodyInstance::MultiBodyInstance(World& world, const BodyDescription& body,
         to_bullet(Eigen::Vector3d(child_com.linear().transpose() * child_com.translation()));
     const btVector3 axis = to_bullet(Eigen::Vector3d(child_com.linear().transpose() * joint.axis));
     const int parent = joint.parent_link - 1;
-    switch (joint.type) {
+    switch (welded ? JointType::kFixed : joint.type) {
       case JointType::kFixed:
         multibody_->setupFixed(j, mass_of(child), inertia_of(child), parent, rot_parent_to_this,
                                parent_com_to_pivot, pivot_to_com);
@@ -114,7 +132,7 @@ MultiBodyInstance::MultiBodyInstance(World& world, const BodyDescription& body,
   motors_.resize(body.joints.size());
   for (int j = 0; j < num_links; ++j) {
     const JointDescription& joint = body.joints[j];
-    if (joint.type == JointType::kRevolute && joint.has_limits) {
+    if (joint.type == JointType::kRevolute && joint.has_limits && !is_welded(j)) {
       limits_.push_back(std::make_unique<BodyIslandConstraint<btMultiBodyJointLimitConstraint>>(
           multibody_.get(), j, static_cast<btScalar>(joint.lower),
           static_cast<btScalar>(joint.upper)));
@@ -154,6 +172,7 @@ void MultiBodyInstance::reset_joints(const std::vector<int>& joints,
                                 std::to_string(positions.size()));
   }
   for (std::size_t i = 0; i < joints.size(); ++i) {
+    if (is_welded(joints[i])) continue;
     multibody_->setJointPos(joints[i], static_cast<btScalar>(positions[i]));
     multibody_->setJointVel(joints[i], 0);
   }
@@ -163,15 +182,15 @@ void MultiBodyInstance::reset_joints(const std::vector<int>& joints,
 void MultiBodyInstance::joint_positions(const std::vector<int>& joints,
                                         Eigen::VectorXd& out) const {
   out.resize(static_cast<Eigen::Index>(joints.size()));
-  for (std::size_t i = 0; i < joints.size(); ++i) out[i] = multibody_->getJointPos(joints[i]);
+  for (std::size_t i = 0; i < joints.size(); ++i) out[i] = joint_position(joints[i]);
 }
 
 double MultiBodyInstance::joint_position(int joint) const {
-  return multibody_->getJointPos(joint);
+  return is_welded(joint) ? welded_angle_[joint] : multibody_->getJointPos(joint);
 }
 
 double MultiBodyInstance::joint_velocity(int joint) const {
-  return multibody_->getJointVel(joint);
+  return is_welded(joint) ? 0.0 : multibody_->getJointVel(joint);
 }
 
 void MultiBodyInstance::set_position_targets(const std::vector<int>& joints,
@@ -186,11 +205,16 @@ void MultiBodyInstance::set_position_targets(const std::vector<int>& joints,
   for (std::size_t i = 0; i < joints.size(); ++i) {
     const int j = joints[i];
     const JointDescription& joint = body_.joints.at(j);
+    if (is_welded(j)) {
+      throw std::invalid_argument("set_position_targets: joint '" + joint.name + "' of '" +
+                                  body_.name + "' is welded");
+    }
     double target = targets[i];
     if (joint.has_limits) target = std::clamp(target, joint.lower, joint.upper);
     auto& motor = motors_[j];
     if (!motor) {
-      motor = std::make_unique<BodyIslandConstraint<btMultiBodyJointMotor>>(multibody_.get(), j, 0, max_impulse);
+      motor = std::make_unique<BodyIslandConstraint<btMultiBodyJointMotor>>(multibody_.get(), j, 0,
+                                                                            max_impulse);
       world_.dynamics().addMultiBodyConstraint(motor.get());
     }
     motor->setMaxAppliedImpulse(max_impulse);

@@ -181,13 +181,13 @@ std::unique_ptr<MultiBodyInstance> spawn_robot(World& world, const RobotRig& rig
   multibody.entity = options.entity;
   multibody.collision_group = options.collision_group;
   multibody.collision_mask = options.collision_mask;
+  for (int finger : rig.finger_joints)
+    multibody.welded_joints.emplace_back(finger, rig.finger_opening);
   auto robot = std::make_unique<MultiBodyInstance>(world, rig.body, shapes, multibody);
   robot->set_link_entity(rig.tool_link, options.tool_entity);
   std::vector<int> all_joints(rig.body.joints.size());
   for (std::size_t j = 0; j < all_joints.size(); ++j) all_joints[j] = static_cast<int>(j);
   robot->reset_joints(all_joints, robot_q);
-  robot->set_position_targets(rig.finger_joints, Eigen::VectorXd::Constant(3, rig.finger_opening),
-                              gains.finger_kp, gains.finger_max_force);
   Eigen::VectorXd arm_q;
   robot->joint_positions(rig.arm_joints, arm_q);
   robot->set_position_targets(rig.arm_joints, arm_q, gains.arm_kp, gains.arm_max_force);

@@ -49,6 +49,49 @@ TEST(MultiBodyInstance, LinkPosesMatchForwardKinematicsForRandomConfigurations) 
   }
 }
 
+TEST(MultiBodyInstance, AWeldedJointHoldsItsAngleWithoutADegreeOfFreedom) {
+  const BodyDescription body = parse_urdf(test::three_link_arm_urdf());
+  World world{WorldConfig{}};
+  const BulletShapes shapes(body, true);
+  MultiBodyOptions options;
+  options.base_pose.translation() = Eigen::Vector3d(0.1, 0.2, 0.3);
+  MultiBodyInstance free_arm(world, body, shapes, options);
+  options.welded_joints = {{1, 0.7}};
+  MultiBodyInstance welded(world, body, shapes, options);
+  EXPECT_EQ(free_arm.multibody().getNumDofs() - 1, welded.multibody().getNumDofs());
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> angle(-1.0, 1.0);
+  for (int trial = 0; trial < 10; ++trial) {
+    Eigen::VectorXd q(2);
+    q << angle(rng), angle(rng);
+    welded.reset_joints(kArmJoints, q);  // the welded joint keeps its angle
+    EXPECT_DOUBLE_EQ(welded.joint_position(1), 0.7);
+    EXPECT_EQ(welded.joint_velocity(1), 0.0);
+    q[1] = 0.7;
+    free_arm.reset_joints(kArmJoints, q);
+    for (int l = 0; l < 4; ++l) {
+      const Eigen::Isometry3d a = welded.link_pose(l), b = free_arm.link_pose(l);
+      EXPECT_LT((a.translation() - b.translation()).norm(), 1e-5) << "link " << l;
+      EXPECT_LT((a.linear() - b.linear()).norm(), 1e-5) << "link " << l;
+    }
+  }
+  EXPECT_THROW(welded.set_position_targets({1}, Eigen::VectorXd::Zero(1), 0.05, 1.0),
+               std::invalid_argument);
+}
+
+TEST(MultiBodyInstance, OnlyRevoluteJointsAtFiniteAnglesCanBeWelded) {
+  const BodyDescription body = parse_urdf(test::three_link_arm_urdf());
+  World world{WorldConfig{}};
+  const BulletShapes shapes(body, true);
+  for (const std::pair<int, double>& weld :
+       {std::pair<int, double>{2, 0.0}, {1, std::nan("")}, {5, 0.0}, {-1, 0.0}}) {
+    MultiBodyOptions options;
+    options.welded_joints = {weld};
+    EXPECT_THROW(MultiBodyInstance(world, body, shapes, options), std::invalid_argument)
+        << "joint " << weld.first;
+  }
+}
+
 TEST(MultiBodyInstance, PositionMotorClosesFractionKpOfTheErrorPerStep) {
   const BodyDescription body = parse_urdf(one_hinge_urdf(1.0, 0.0, 0.01));
   World world{WorldConfig{}};

@@ -19,8 +19,7 @@ namespace assistive_sim {
 /// Every constant of the task, with its source.
 struct DrinkingConfig {
   RobotGains gains{0.005, 1.0,          // drinking.py motor_gains, motor_forces (jaco default)
-                   0.05,  500.0,        // fingers: POSITION_CONTROL kp 0.05, force 500
-                   0.05,  5};           // env.py take_step: action multiplier, frame skip
+                   0.05, 5};            // env.py take_step: action multiplier, frame skip
   int sub_steps = 4;                    // drinking.py setPhysicsEngineParameter numSubSteps
   int solver_iterations = 10;           // drinking.py numSolverIterations
   double finger_opening = 0.63;         // rad, §4.3 cup gripper opening

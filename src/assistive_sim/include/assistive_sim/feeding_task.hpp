@@ -19,8 +19,7 @@ namespace assistive_sim {
 /// Every constant of the task, with its source.
 struct FeedingConfig {
   RobotGains gains{0.025, 1.0,         // feeding.py motor_gains, motor_forces
-                   0.05,  500.0,       // fingers: POSITION_CONTROL kp 0.05, force 500
-                   0.05,  5};          // env.py take_step: action multiplier, frame skip
+                   0.05, 5};           // env.py take_step: action multiplier, frame skip
   int solver_iterations = 50;          // PyBullet default, kept by Feeding
   double finger_opening = 1.33;        // rad, jaco.py / §4.3 spoon gripper opening
   int food_per_axis = 2;               // 2 x 2 x 2 = 8 spheres

@@ -99,8 +99,6 @@ class RobotCollider {
 struct RobotGains {
   double arm_kp = 0.05;        // jaco.py motor_gains default (Feeding 0.025, Drinking 0.005)
   double arm_max_force = 1.0;  // jaco.py motor_forces default (ArmManipulation 20)
-  double finger_kp = 0.05;     // fingers: POSITION_CONTROL kp 0.05, force 500 (§1.3)
-  double finger_max_force = 500.0;
   double action_multiplier = 0.05;  // env.py take_step
   int frame_skip = 5;               // env.py: targets accumulate frame_skip deltas
 };
@@ -113,8 +111,8 @@ struct RobotSpawnOptions {
   int collision_mask = -1;
 };
 
-/// Adds the robot to `world` at `robot_q` (every body joint, zero velocity), fingers held at the
-/// opening and the arm held where it is, with `gains`. `shapes` are rig.body's, COM frame.
+/// Adds the robot to `world` at `robot_q` (every body joint, zero velocity), the fingers welded
+/// at the opening and the arm held where it is, with `gains`. `shapes` are rig.body's, COM frame.
 std::unique_ptr<MultiBodyInstance> spawn_robot(World& world, const RobotRig& rig,
                                                const BulletShapes& shapes,
                                                const Eigen::VectorXd& robot_q,
