@@ -21,6 +21,20 @@ Shape box_between(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
   return Shape::box(hi - lo, at(centre.x(), centre.y(), centre.z()));
 }
 
+/// One rounded long edge of the mattress: the measured profile (|x|, top z) extruded along y, on
+/// the side of `side` (-1 or +1), down to the frame block at z = 0.56.
+Shape mattress_edge(double side) {
+  constexpr double kProfile[][2] = {{0.367, 0.76},  {0.4235, 0.72}, {0.478, 0.664},
+                                    {0.513, 0.594}, {0.513, 0.56},  {0.367, 0.56}};
+  std::vector<Eigen::Vector3d> points;
+  for (const auto& [x, z] : kProfile) {
+    for (double y : {-1.07, 0.935}) points.emplace_back(side * x, y, z);
+  }
+  return Shape::convex_hull(
+      std::make_shared<const ConvexHull>(make_convex_hull(points, "props::bed mattress edge")),
+      Eigen::Isometry3d::Identity());
+}
+
 }  // namespace
 
 BodyDescription bed() {
@@ -28,7 +42,9 @@ BodyDescription bed() {
   link.name = "bed";
   auto& s = link.collision;
   // Sizes from bed_single_reduced_vhacd.obj x 1.1, rotated y-up to z-up (module comment).
-  s.push_back(box_between({-0.47, -1.07, 0.56}, {0.47, 0.935, 0.76}));     // mattress
+  s.push_back(box_between({-0.367, -1.07, 0.56}, {0.367, 0.935, 0.76}));  // mattress, flat top
+  s.push_back(mattress_edge(-1.0));
+  s.push_back(mattress_edge(+1.0));
   s.push_back(box_between({-0.517, -1.1, 0.14}, {0.517, 1.1, 0.56}));      // frame block
   s.push_back(box_between({-0.40, 0.35, 0.76}, {0.36, 0.93, 0.82}));       // pillow
   s.push_back(box_between({-0.517, 1.108, 0.0}, {0.517, 1.168, 1.16}));    // headboard

@@ -116,16 +116,19 @@ TEST_F(ArmManipulationTaskTest, TheRaisedArmFallsOntoTheBedEdgeAndStaysDynamic) 
   ArmManipulationTask task(assets_);
   Eigen::VectorXd obs;
   StepInfo info;
-  const double mattress_top = 0.76, mattress_edge = -0.57;  // props::bed at x = -0.1
+  // props::bed at x = -0.1: the flat top (z 0.76) ends at x = -0.467, the rounded edge falls to
+  // z 0.59 at its side, x = -0.613.
+  const double mattress_top = 0.76, edge_bottom = 0.594, flat_end = -0.467;
   for (std::uint64_t seed : {11u, 12u, 13u}) {
     task.reset(seed, obs);
     const Eigen::Vector3d shoulder = task.landmark(Landmark::kRightShoulder);
     const Eigen::Vector3d elbow = task.landmark(Landmark::kRightElbow);
     const Eigen::Vector3d wrist = task.landmark(Landmark::kRightWrist);
     // Raised 60 deg out and 60 deg forward, the arm fell outward: the upper arm lies across the
-    // mattress edge and the forearm hangs over the side, above the floor.
-    EXPECT_NEAR(elbow.z(), mattress_top + 0.02, 0.06) << seed;
-    EXPECT_LT(elbow.x(), mattress_edge) << seed;
+    // rounded mattress edge and the forearm hangs over the side, above the floor.
+    EXPECT_LT(elbow.z(), mattress_top + 0.03) << seed;
+    EXPECT_GT(elbow.z(), edge_bottom) << seed;
+    EXPECT_LT(elbow.x(), flat_end - 0.1) << seed;
     EXPECT_LT(elbow.x(), shoulder.x()) << seed;
     EXPECT_LT(wrist.z(), elbow.z()) << seed;
     EXPECT_GT(wrist.z(), 0.3) << seed;
@@ -154,8 +157,8 @@ TEST_F(ArmManipulationTaskTest, ContactForcesFeedTheObservationAndThePreferenceT
   ArmManipulationTask task(assets_);
   Eigen::VectorXd obs;
   StepInfo info;
-  // Seed 1005: the scooper spawns against the fallen forearm; seed 1001: clear of the person.
-  task.reset(1005, obs);
+  // Seed 1020: the scooper spawns against the fallen forearm; seed 1001: clear of the person.
+  task.reset(1020, obs);
   task.step(Eigen::VectorXd::Zero(7), obs, info);
   EXPECT_GT(info.force_on_human, 1.0);
   EXPECT_EQ(obs[O::kForceOnHuman], info.force_on_human);

@@ -22,7 +22,9 @@ namespace props {
 
 /// The bed (bed.urdf's bed_single mesh at scale 1.1, measured from its collision hulls) in its own
 /// frame, origin on the floor below the middle of the bed, length along y (head end +y):
-/// a mattress 0.94 x 2.005 x 0.2 m with its top at z = 0.76 m, spanning y in [-1.07, 0.935];
+/// a mattress 2.005 m long (y in [-1.07, 0.935]) with a flat top at z = 0.76 m for |x| <= 0.367
+/// and rounded long edges measured from the hulls at the arm's place (y ~ 0.3): the top falls to
+/// 0.72 at |x| = 0.42, 0.66 at 0.48 and 0.59 at 0.513, the side, then straight down to the frame;
 /// a solid frame block 1.034 x 2.2 m from z = 0.14 to 0.56 under it; a pillow 0.76 x 0.58 m,
 /// 6 cm thick on the mattress at y in [0.35, 0.93] (top z 0.82; the mesh's pillow is a 10 cm
 /// mound); a headboard (1.16 m high) at y = +1.138 and a footboard (0.54 m) at y = -1.138, each
