@@ -68,6 +68,47 @@ TEST_F(BedSceneTest, BedMatchesTheReferenceSurfaceHeight) {
   EXPECT_DOUBLE_EQ(top, kMattressTop);
 }
 
+TEST_F(BedSceneTest, TheMattressEdgeFallsAsTheReferenceHullsDo) {
+  // A 5 mm probe sphere 2 mm into the expected surface touches the bed, 5 mm above it does not:
+  // flat to |x| 0.367, then the measured profile (0.4235, 0.72), (0.478, 0.664), (0.513, 0.594)
+  // on both sides (the steeper the face, the more vertical clearance it takes); nothing past the
+  // frame.
+  const BodyDescription bed = props::bed();
+  const BulletShapes shapes(bed, false);
+  World world{WorldConfig{}};
+  StaticBody body(world, bed, shapes, 0);
+  body.set_link_poses({Eigen::Isometry3d::Identity()});
+  btSphereShape sphere(0.005f);
+  btCollisionObject probe;
+  probe.setCollisionShape(&sphere);
+  struct Deepest : btCollisionWorld::ContactResultCallback {
+    double distance = 1.0;
+    btScalar addSingleResult(btManifoldPoint& point, const btCollisionObjectWrapper*, int, int,
+                             const btCollisionObjectWrapper*, int, int) override {
+      distance = std::min(distance, static_cast<double>(point.getDistance()));
+      return 0;
+    }
+  };
+  auto touches = [&](double x, double y, double z) {
+    probe.setWorldTransform(btTransform(btQuaternion::getIdentity(), btVector3(x, y, z)));
+    Deepest deepest;
+    world.dynamics().contactTest(&probe, deepest);
+    return deepest.distance < 0.0;
+  };
+  // (x, surface z, vertical clearance at which the probe is clear of that slope's face)
+  const double surface[][3] = {
+      {0.2, 0.76, 0.008}, {0.395, 0.74, 0.01}, {0.45, 0.692, 0.012}, {0.5, 0.620, 0.018}};
+  for (double side : {-1.0, 1.0}) {
+    for (double y : {-0.6, 0.0, 0.3}) {
+      for (const auto& [x, z, clear] : surface) {
+        EXPECT_TRUE(touches(side * x, y, z + 0.003)) << side * x << " " << y;
+        EXPECT_FALSE(touches(side * x, y, z + clear)) << side * x << " " << y;
+      }
+      EXPECT_FALSE(touches(side * 0.53, y, 0.3)) << side << " " << y;
+    }
+  }
+}
+
 TEST_F(BedSceneTest, SettledPersonLiesOnTheBedWithoutSinkingOrFallingOff) {
   BedSceneConfig config;
   BedFurnitureShapes shapes(*furniture_);
