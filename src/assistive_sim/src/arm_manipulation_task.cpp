@@ -1,6 +1,7 @@
 #include "assistive_sim/arm_manipulation_task.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <human_model/joint_index.hpp>
 #include <human_model/pose.hpp>
@@ -16,25 +17,86 @@ namespace assistive_sim {
 
 namespace props {
 
+namespace {
+
+/// A convex piece of the scoop: its cross-section in the tool's x-y plane (m) extruded over
+/// z in [-half_width, half_width].
+Shape scoop_piece(std::initializer_list<std::array<double, 2>> section, double half_width) {
+  std::vector<Eigen::Vector3d> points;
+  for (const auto& [x, y] : section) {
+    for (double z : {-half_width, half_width}) points.emplace_back(x, y, z);
+  }
+  return Shape::convex_hull(
+      std::make_shared<const ConvexHull>(make_convex_hull(points, "props::scooper")),
+      Eigen::Isometry3d::Identity());
+}
+
+}  // namespace
+
 LinkDescription scooper() {
   LinkDescription link;
   link.name = "scooper";
   link.mass = 1.0;  // arm_manipulation.py
-  auto at = [](double x, double y, double z) {
-    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-    t.translation() = Eigen::Vector3d(x, y, z);
-    return t;
-  };
-  link.collision.push_back(Shape::box({0.20, 0.008, 0.14}, at(0.10, 0.0, 0.0)));     // blade
-  link.collision.push_back(Shape::box({0.008, 0.03, 0.14}, at(0.004, 0.015, 0.0)));  // back lip
-  // The handle runs from the end-effector origin, tool (-0.14, 0.075, 0) (§4.3 offset seen from
-  // the tool), down to the blade's back edge.
-  Eigen::Isometry3d handle = at(-0.07, 0.0375, 0.0);
-  handle.rotate(Eigen::AngleAxisd(std::atan2(-0.075, 0.14), Eigen::Vector3d::UnitZ()));
-  link.collision.push_back(Shape::box({std::hypot(0.14, 0.075), 0.02, 0.03}, handle));
-  // Inertia of the blade plate about its centre (the blade carries most of the volume).
-  link.com_frame = at(0.10, 0.0, 0.0);
-  const Eigen::Vector3d size(0.20, 0.008, 0.14);
+  // Cross-sections measured from arm_manipulation_scooper_vhacd.obj (mm x 0.001): a scoop 8 cm
+  // wide that rises from its tip at x = 0.05, y = 0 to a back wall at x = -0.086, and the handle
+  // block the gripper holds (its back face centred on the end-effector origin, tool
+  // (-0.14, 0.075, 0), the §4.3 offset seen from the tool).
+  auto& c = link.collision;
+  constexpr double kScoop = 0.040, kHandle = 0.025;
+  c.push_back(scoop_piece({{0.050, -0.0001},
+                           {-0.0028, -0.0001},
+                           {-0.019, 0.0016},
+                           {-0.019, 0.0122},
+                           {0.0117, 0.0095},
+                           {0.050, 0.0002}},
+                          kScoop));  // tip
+  c.push_back(scoop_piece({{-0.019, 0.0019},
+                           {-0.0307, 0.0045},
+                           {-0.0406, 0.0083},
+                           {-0.0499, 0.0129},
+                           {-0.0566, 0.0173},
+                           {-0.0566, 0.0176},
+                           {-0.0351, 0.0176},
+                           {-0.019, 0.0124}},
+                          kScoop));
+  c.push_back(scoop_piece({{-0.0569, 0.0176},
+                           {-0.0633, 0.0223},
+                           {-0.0686, 0.0272},
+                           {-0.0523, 0.0272},
+                           {-0.036, 0.0179},
+                           {-0.036, 0.0176}},
+                          kScoop));
+  c.push_back(scoop_piece({{-0.0689, 0.0272},
+                           {-0.0753, 0.0336},
+                           {-0.0808, 0.0409},
+                           {-0.0674, 0.0409},
+                           {-0.0529, 0.0275},
+                           {-0.0529, 0.0272}},
+                          kScoop));
+  c.push_back(scoop_piece({{-0.0677, 0.0409},
+                           {-0.0811, 0.0409},
+                           {-0.0863, 0.0490},
+                           {-0.0863, 0.0572},
+                           {-0.0788, 0.0572}},
+                          kScoop));
+  c.push_back(scoop_piece(
+      {{-0.0863, 0.0572}, {-0.0790, 0.0572}, {-0.0790, 0.0749}, {-0.0863, 0.0749}}, kScoop));
+  c.push_back(scoop_piece({{-0.1055, 0.0493},
+                           {-0.0863, 0.0493},
+                           {-0.0863, 0.0761},
+                           {-0.0898, 0.1002},
+                           {-0.1055, 0.1002}},
+                          kScoop));  // back wall
+  c.push_back(scoop_piece(
+      {{-0.140, 0.0499}, {-0.1055, 0.0499}, {-0.1055, 0.0627}, {-0.140, 0.0627}}, kHandle));
+  c.push_back(
+      scoop_piece({{-0.140, 0.0627}, {-0.1055, 0.0627}, {-0.1055, 0.0863}, {-0.140, 0.0863}},
+                  0.016));  // the handle's waist
+  c.push_back(scoop_piece(
+      {{-0.140, 0.0863}, {-0.1055, 0.0863}, {-0.1055, 0.1002}, {-0.140, 0.1002}}, kHandle));
+  // PyBullet puts a mesh tool's centre of mass at the mesh origin and takes the inertia of the
+  // shape's bounding box (btCompoundShape::calculateLocalInertia).
+  const Eigen::Vector3d size(0.190, 0.1003, 0.080);
   link.principal_inertia = link.mass / 12.0 *
                            Eigen::Vector3d(size.y() * size.y() + size.z() * size.z(),
                                            size.x() * size.x() + size.z() * size.z(),

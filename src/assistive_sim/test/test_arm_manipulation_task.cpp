@@ -1,10 +1,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <jaco_model/jacobian.hpp>
 #include <random>
 
 #include "assistive_sim/arm_manipulation_task.hpp"
 #include "assistive_sim/env.hpp"
+#include "assistive_sim/tool_ik_step.hpp"
 
 namespace assistive_sim {
 namespace {
@@ -157,9 +159,25 @@ TEST_F(ArmManipulationTaskTest, ContactForcesFeedTheObservationAndThePreferenceT
   ArmManipulationTask task(assets_);
   Eigen::VectorXd obs;
   StepInfo info;
-  // Seed 1020: the scooper spawns against the fallen forearm; seed 1001: clear of the person.
-  task.reset(1020, obs);
-  task.step(Eigen::VectorXd::Zero(7), obs, info);
+  // Seed 1002 (a base near the arm): steer the scoop's tip onto the elbow until it presses.
+  task.reset(1002, obs);
+  const RobotRig& rig = assets_->robot;
+  jaco_model::Data data(rig.kinematics);
+  Eigen::VectorXd q = rig.nominal_kinematics_q();
+  for (int s = 0; s < 80 && info.force_on_human <= 1.0; ++s) {
+    for (int a = 0; a < 7; ++a) q[rig.arm_kinematics_index[a]] = obs[O::kJoints + a];
+    const jaco_model::Matrix6Xd& jacobian =
+        jaco_model::frame_jacobian(rig.kinematics, data, q, rig.tool_frame);
+    const Eigen::Isometry3d& tool = data.frame_poses[rig.tool_frame];
+    ToolIkStep step;
+    step.point_offset = tool.linear() * Eigen::Vector3d(0.05, 0.0, 0.0);  // the scoop's tip
+    step.position_error =
+        obs.segment<3>(O::kLandmarks + 3) - (tool.translation() + step.point_offset);
+    if (step.position_error.norm() > 0.03) step.position_error *= 0.03 / step.position_error.norm();
+    step.free_axis = Eigen::Vector3d::Zero();
+    step.rotation_error = Eigen::Vector3d::Zero();
+    task.step(tool_ik_action(rig, jacobian, step, assets_->config.gains), obs, info);
+  }
   EXPECT_GT(info.force_on_human, 1.0);
   EXPECT_EQ(obs[O::kForceOnHuman], info.force_on_human);
   EXPECT_GT(obs[O::kToolForce], 0.0);

@@ -8,8 +8,8 @@
 #include <random>
 
 #include "assistive_sim/base_placement.hpp"
-#include "assistive_sim/bed_task_episode.hpp"
 #include "assistive_sim/bed_scene.hpp"
+#include "assistive_sim/bed_task_episode.hpp"
 #include "assistive_sim/human_preferences.hpp"
 #include "assistive_sim/human_rig.hpp"
 #include "assistive_sim/robot_rig.hpp"
@@ -18,10 +18,11 @@
 namespace assistive_sim {
 
 namespace props {
-/// The scooper (arm_manipulation_scooper.obj stands in): in the tool frame, whose x points away
-/// from the gripper and y up at the start pose, a flat blade 0.20 x 0.008 x 0.14 m (x, y, z)
-/// from x = 0 to 0.20 with a 2 cm back lip, and a 0.02 x 0.03 m handle from the end-effector
-/// origin (tool (-0.14, 0.075, 0)) to the blade. 1 kg (arm_manipulation.py), weightless.
+/// The scooper, measured from arm_manipulation_scooper_vhacd.obj: in the tool frame (x away from
+/// the gripper, y up at the start pose) a scoop 8 cm wide rising from its tip (x 0.05) to a 10 cm
+/// back wall (x -0.086 to -0.106), and the handle block (x -0.14 to -0.106, y 0.05 to 0.10)
+/// whose back face is on the end-effector origin, tool (-0.14, 0.075, 0). 1 kg
+/// (arm_manipulation.py), weightless, centre of mass at the tool origin as PyBullet's.
 LinkDescription scooper();
 }  // namespace props
 
