@@ -23,12 +23,8 @@ namespace {
 /// z in [-half_width, half_width].
 Shape scoop_piece(std::initializer_list<std::array<double, 2>> section, double half_width) {
   std::vector<Eigen::Vector3d> points;
-  for (const auto& [x, y] : section) {
-    for (double z : {-half_width, half_width}) points.emplace_back(x, y, z);
-  }
-  return Shape::convex_hull(
-      std::make_shared<const ConvexHull>(make_convex_hull(points, "props::scooper")),
-      Eigen::Isometry3d::Identity());
+  for (const auto& [x, y] : section) points.emplace_back(x, y, 0.0);
+  return convex_prism(points, Eigen::Vector3d::UnitZ(), -half_width, half_width, "props::scooper");
 }
 
 }  // namespace

@@ -26,13 +26,9 @@ Shape box_between(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
 Shape mattress_edge(double side) {
   constexpr double kProfile[][2] = {{0.367, 0.76},  {0.4235, 0.72}, {0.478, 0.664},
                                     {0.513, 0.594}, {0.513, 0.56},  {0.367, 0.56}};
-  std::vector<Eigen::Vector3d> points;
-  for (const auto& [x, z] : kProfile) {
-    for (double y : {-1.07, 0.935}) points.emplace_back(side * x, y, z);
-  }
-  return Shape::convex_hull(
-      std::make_shared<const ConvexHull>(make_convex_hull(points, "props::bed mattress edge")),
-      Eigen::Isometry3d::Identity());
+  std::vector<Eigen::Vector3d> section;
+  for (const auto& [x, z] : kProfile) section.emplace_back(side * x, 0.0, z);
+  return convex_prism(section, Eigen::Vector3d::UnitY(), -1.07, 0.935, "props::bed mattress edge");
 }
 
 }  // namespace

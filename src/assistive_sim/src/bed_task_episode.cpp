@@ -47,7 +47,6 @@ std::unique_ptr<MultiBodyInstance> spawn_placed_robot(World& world, const RobotR
   Eigen::VectorXd robot_q =
       Eigen::VectorXd::Zero(static_cast<Eigen::Index>(rig.body.joints.size()));
   rig.kinematics_to_robot(placement.q_start, robot_q);
-  for (int finger : rig.finger_joints) robot_q[finger] = rig.finger_opening;
   RobotSpawnOptions spawn = tags;
   spawn.base = placement.base;
   return spawn_robot(world, rig, shapes, robot_q, spawn, gains);

@@ -208,6 +208,17 @@ double Shape::bounding_radius() const {
   return 0.0;
 }
 
+Shape convex_prism(const std::vector<Eigen::Vector3d>& section, const Eigen::Vector3d& axis,
+                   double from, double to, const std::string& what) {
+  std::vector<Eigen::Vector3d> points;
+  for (const Eigen::Vector3d& p : section) {
+    points.push_back(p + from * axis);
+    points.push_back(p + to * axis);
+  }
+  return Shape::convex_hull(std::make_shared<const ConvexHull>(make_convex_hull(points, what)),
+                            Eigen::Isometry3d::Identity());
+}
+
 ConvexHull make_convex_hull(const std::vector<Eigen::Vector3d>& points, const std::string& what) {
   if (points.size() < 4) {
     throw std::invalid_argument(what + ": a convex hull needs at least 4 points (got " +

@@ -40,6 +40,12 @@ struct Shape {
   double bounding_radius() const;
 };
 
+/// A convex prism in its link frame: the hull of each point of `section` moved to `from` and to
+/// `to` along the unit `axis` (section points lie at 0 along it); throws std::invalid_argument
+/// naming `what` as make_convex_hull does.
+Shape convex_prism(const std::vector<Eigen::Vector3d>& section, const Eigen::Vector3d& axis,
+                   double from, double to, const std::string& what);
+
 struct LinkDescription {
   std::string name;
   double mass = 0.0;  // kg; 0 for a link without <inertial>
