@@ -48,6 +48,7 @@ add_library(assistive_sim
   src/robot_rig.cpp
   src/scene_view.cpp
   src/scripted_controller.cpp
+  src/scripted_arm_manipulation_controller.cpp
   src/scripted_drinking_controller.cpp
   src/scripted_feeding_controller.cpp
   src/seated_person.cpp

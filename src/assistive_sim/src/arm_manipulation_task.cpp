@@ -100,6 +100,10 @@ LinkDescription scooper() {
   return link;
 }
 
+Eigen::Vector3d scooper_bowl_centre() {
+  return Eigen::Vector3d(-0.03, 0.02, 0.0);
+}
+
 }  // namespace props
 
 namespace {

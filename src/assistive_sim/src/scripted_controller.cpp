@@ -2,12 +2,15 @@
 
 #include <stdexcept>
 
+#include "assistive_sim/scripted_arm_manipulation_controller.hpp"
 #include "assistive_sim/scripted_drinking_controller.hpp"
 #include "assistive_sim/scripted_feeding_controller.hpp"
 
 namespace assistive_sim {
 
-std::vector<std::string> scripted_tasks() { return {"feeding", "drinking"}; }
+std::vector<std::string> scripted_tasks() {
+  return {"feeding", "drinking", "arm_manipulation"};
+}
 
 ScriptedTask make_scripted_task(const std::string& name) {
   ScriptedTask scripted;
@@ -23,10 +26,16 @@ ScriptedTask make_scripted_task(const std::string& name) {
     scripted.controller = std::make_unique<ScriptedDrinkingController>(assets);
     return scripted;
   }
+  if (name == "arm_manipulation") {
+    const std::shared_ptr<const ArmManipulationAssets> assets = ArmManipulationAssets::load();
+    scripted.task = std::make_unique<ArmManipulationTask>(assets);
+    scripted.controller = std::make_unique<ScriptedArmManipulationController>(assets);
+    return scripted;
+  }
   std::string known;
   for (const std::string& task : scripted_tasks()) known += (known.empty() ? "" : ", ") + task;
-  throw std::invalid_argument("no scripted controller for task '" + name + "' (scripted: " +
-                              known + ")");
+  throw std::invalid_argument("no scripted controller for task '" + name + "' (scripted: " + known +
+                              ")");
 }
 
 }  // namespace assistive_sim

@@ -39,8 +39,8 @@ void ScriptedDrinkingController::reset() {
 
 Eigen::VectorXd ScriptedDrinkingController::act(const Eigen::VectorXd& observation) {
   const RobotRig& rig = assets_->robot;
-  const jaco_model::Matrix6Xd& jacobian =
-      tool_jacobian_at_observation(rig, observation, "ScriptedDrinkingController", q_, data_);
+  const jaco_model::Matrix6Xd& jacobian = tool_jacobian_at_observation(
+      rig, observation, JointsInObservation{}, "ScriptedDrinkingController", q_, data_);
   const Eigen::Isometry3d& cup = data_.frame_poses[rig.tool_frame];
   const Eigen::Vector3d top = cup * cup::top_centre_in_tool();
   const Eigen::Vector3d axis = (top - cup * cup::bottom_centre_in_tool()).normalized();

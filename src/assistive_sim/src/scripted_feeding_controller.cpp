@@ -19,8 +19,8 @@ void ScriptedFeedingController::reset() {
 
 Eigen::VectorXd ScriptedFeedingController::act(const Eigen::VectorXd& observation) {
   const RobotRig& rig = assets_->robot;
-  const jaco_model::Matrix6Xd& jacobian =
-      tool_jacobian_at_observation(rig, observation, "ScriptedFeedingController", q_, data_);
+  const jaco_model::Matrix6Xd& jacobian = tool_jacobian_at_observation(
+      rig, observation, JointsInObservation{}, "ScriptedFeedingController", q_, data_);
   const Eigen::Isometry3d& spoon = data_.frame_poses[rig.tool_frame];
   if (!has_reference_) {
     reference_orientation_ = spoon.linear();

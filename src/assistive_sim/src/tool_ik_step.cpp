@@ -6,16 +6,17 @@
 
 namespace assistive_sim {
 
-const jaco_model::Matrix6Xd& tool_jacobian_at_observation(const RobotRig& rig,
-                                                          const Eigen::VectorXd& observation,
-                                                          const std::string& controller,
-                                                          Eigen::VectorXd& q,
-                                                          jaco_model::Data& data) {
-  if (observation.size() != 25) {
-    throw std::invalid_argument(controller + ": observation: wrong size: expected 25, got " +
+const jaco_model::Matrix6Xd& tool_jacobian_at_observation(
+    const RobotRig& rig, const Eigen::VectorXd& observation, const JointsInObservation& layout,
+    const std::string& controller, Eigen::VectorXd& q, jaco_model::Data& data) {
+  if (observation.size() != layout.observation_size) {
+    throw std::invalid_argument(controller + ": observation: wrong size: expected " +
+                                std::to_string(layout.observation_size) + ", got " +
                                 std::to_string(observation.size()));
   }
-  for (int a = 0; a < 7; ++a) q[rig.arm_kinematics_index[a]] = observation[10 + a];
+  for (int a = 0; a < 7; ++a) {
+    q[rig.arm_kinematics_index[a]] = observation[layout.first_joint + a];
+  }
   return jaco_model::frame_jacobian(rig.kinematics, data, q, rig.tool_frame);
 }
 

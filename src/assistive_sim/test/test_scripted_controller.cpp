@@ -38,7 +38,7 @@ TEST(ScriptedTaskTest, ATaskWithoutAControllerIsAClearError) {
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& error) {
     EXPECT_THAT(error.what(), testing::HasSubstr("'bed_bathing'"));
-    EXPECT_THAT(error.what(), testing::HasSubstr("feeding, drinking"));
+    EXPECT_THAT(error.what(), testing::HasSubstr("feeding, drinking, arm_manipulation"));
   }
 }
 

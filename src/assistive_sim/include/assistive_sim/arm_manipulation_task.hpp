@@ -24,6 +24,8 @@ namespace props {
 /// whose back face is on the end-effector origin, tool (-0.14, 0.075, 0). 1 kg
 /// (arm_manipulation.py), weightless, centre of mass at the tool origin as PyBullet's.
 LinkDescription scooper();
+/// The middle of the scooper's bowl (tool frame): where a scooped arm rests.
+Eigen::Vector3d scooper_bowl_centre();
 }  // namespace props
 
 /// Every constant of the task, with its source.

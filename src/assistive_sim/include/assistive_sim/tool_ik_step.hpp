@@ -20,14 +20,18 @@ struct ToolIkStep {
   double damping = 0.05;  // DLS lambda
 };
 
-/// Reads the arm joint angles of a 25-d Jaco task observation (entries 10-16) into `q` (jaco_model
-/// order; the other entries are kept) and returns the Jacobian of rig.tool_frame; `data` then
-/// holds the frame poses. Throws std::invalid_argument naming `controller` on a wrong size.
-const jaco_model::Matrix6Xd& tool_jacobian_at_observation(const RobotRig& rig,
-                                                          const Eigen::VectorXd& observation,
-                                                          const std::string& controller,
-                                                          Eigen::VectorXd& q,
-                                                          jaco_model::Data& data);
+/// Where a task's observation holds the Jaco's seven joint angles.
+struct JointsInObservation {
+  int observation_size = 25;  // Feeding and Drinking (Arm Manipulation: 31)
+  int first_joint = 10;       // index of joint 1 (Arm Manipulation: 7)
+};
+
+/// Reads the arm joint angles of a Jaco task observation into `q` (jaco_model order; the other
+/// entries are kept) and returns the Jacobian of rig.tool_frame; `data` then holds the frame
+/// poses. Throws std::invalid_argument naming `controller` on a wrong size.
+const jaco_model::Matrix6Xd& tool_jacobian_at_observation(
+    const RobotRig& rig, const Eigen::VectorXd& observation, const JointsInObservation& layout,
+    const std::string& controller, Eigen::VectorXd& q, jaco_model::Data& data);
 
 /// `jacobian` is jaco_model's frame Jacobian of rig.tool_frame (robot base axes). Returns the
 /// 7-d action, clipped to [-1, 1], whose joint deltas (action x multiplier x frame_skip) are
