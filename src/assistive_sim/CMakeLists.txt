@@ -55,6 +55,7 @@ add_library(assistive_sim
   src/static_body.cpp
   src/task_registry.cpp
   src/tool_ik_step.cpp
+  src/tracked_pairs_broadphase.cpp
   src/vector_env.cpp
 )
 add_library(assistive_sim::assistive_sim ALIAS assistive_sim)
@@ -112,6 +113,7 @@ if(BUILD_TESTING)
     test/test_multibody_instance.cpp
     test/test_scene_view.cpp
     test/test_scripted_controller.cpp
+    test/test_tracked_pairs_broadphase.cpp
     test/test_vector_env.cpp
   )
   target_link_libraries(test_assistive_sim PRIVATE assistive_sim GTest::gtest_main GTest::gmock)

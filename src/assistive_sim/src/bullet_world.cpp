@@ -6,6 +6,8 @@
 #include <string>
 #include <utility>
 
+#include "tracked_pairs_broadphase.hpp"
+
 namespace assistive_sim {
 namespace {
 
@@ -88,7 +90,7 @@ World::World(const WorldConfig& config)
       // so the order of pairs, manifolds and solver rows (and the bits of the result) depended
       // on where malloc placed the nodes, which differs between threads. The all-pairs test is
       // ordered by collider index alone and is cheap for a few dozen colliders.
-      broadphase_(std::make_unique<btSimpleBroadphase>(config.max_colliders)),
+      broadphase_(std::make_unique<TrackedPairsBroadphase>(config.max_colliders)),
       solver_(std::make_unique<btMultiBodyConstraintSolver>()),
       dynamics_(std::make_unique<btMultiBodyDynamicsWorld>(
           dispatcher_.get(), broadphase_.get(), solver_.get(), collision_config_.get())) {
