@@ -17,6 +17,17 @@ void TrackedPairsBroadphase::set_cached(int i, int j, bool value) {
   word = value ? (word | bit) : (word & ~bit);
 }
 
+namespace {
+
+// btSimpleBroadphase::aabbOverlap, inlined (Bullet's lives in the shared library).
+bool overlap(const btBroadphaseProxy& a, const btBroadphaseProxy& b) {
+  return a.m_aabbMin[0] <= b.m_aabbMax[0] && b.m_aabbMin[0] <= a.m_aabbMax[0] &&
+         a.m_aabbMin[1] <= b.m_aabbMax[1] && b.m_aabbMin[1] <= a.m_aabbMax[1] &&
+         a.m_aabbMin[2] <= b.m_aabbMax[2] && b.m_aabbMin[2] <= a.m_aabbMax[2];
+}
+
+}  // namespace
+
 // btSimpleBroadphase::calculateOverlappingPairs (Bullet 3.24) with findPair replaced by the bit.
 // The pair cache is Bullet's hashed one, which removes pairs at once (no deferred removal).
 void TrackedPairsBroadphase::calculateOverlappingPairs(btDispatcher* dispatcher) {
@@ -29,7 +40,7 @@ void TrackedPairsBroadphase::calculateOverlappingPairs(btDispatcher* dispatcher)
     for (int j = i + 1; j <= m_LastHandleIndex; ++j) {
       btSimpleBroadphaseProxy* proxy1 = &m_pHandles[j];
       if (!proxy1->m_clientObject) continue;
-      if (aabbOverlap(proxy0, proxy1)) {
+      if (overlap(*proxy0, *proxy1)) {
         // The cache refuses pairs its collision filter rejects: those stay unmarked.
         if (!cached(i, j) && m_pairCache->addOverlappingPair(proxy0, proxy1)) {
           set_cached(i, j, true);
