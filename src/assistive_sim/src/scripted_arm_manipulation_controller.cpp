@@ -35,6 +35,7 @@ Eigen::VectorXd ScriptedArmManipulationController::act(const Eigen::VectorXd& ob
   const Eigen::Vector3d scooped = elbow + config_.forearm_fraction * (wrist - elbow);
   const Eigen::Vector3d outward = horizontal(scooped).normalized();  // away from the base
   const Eigen::Vector3d centre = tool * props::scooper_bowl_centre();
+  const bool pressing = observation[Obs::kForceOnHuman] > config_.approach_force_limit;
 
   const Eigen::Vector3d beside = scooped - config_.beside * outward;
   const Eigen::Vector3d under = scooped - config_.below * up;
@@ -42,13 +43,14 @@ Eigen::VectorXd ScriptedArmManipulationController::act(const Eigen::VectorXd& ob
   switch (phase_) {
     case Phase::kBeside:
       target = beside;
-      if ((centre - target).norm() < config_.reached_beside || step_ > config_.beside_until) {
+      if ((centre - target).norm() < config_.reached_beside || step_ > config_.beside_until ||
+          pressing) {
         phase_ = Phase::kDown;
       }
       break;
     case Phase::kDown:
       target = beside - config_.below * up;
-      if ((centre - target).norm() < config_.reached || step_ > config_.down_until) {
+      if ((centre - target).norm() < config_.reached || step_ > config_.down_until || pressing) {
         phase_ = Phase::kUnder;
       }
       break;

@@ -26,6 +26,9 @@ struct ScriptedArmManipulationConfig {
   int down_until = 90;
   int under_until = 120;
   int lift_until = 150;
+  // N, force on the person (observation) that ends the approach beside and below the arm early:
+  // a blocked approach presses on, 100 N and more, until its last step.
+  double approach_force_limit = 20.0;
   double reached_beside = 0.04;  // m
   double reached = 0.03;         // m, the point below the arm and the one under it
   double max_step = 0.05;        // m, largest Cartesian correction asked per step
