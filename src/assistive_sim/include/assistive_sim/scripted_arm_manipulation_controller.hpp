@@ -4,7 +4,7 @@
 // forearm on the robot's side, then down, then across under it), lifts the arm, and carries it to
 // above the waist, by damped least-squares steps on jaco_model's Jacobian (tool_ik_step.hpp). The
 // scoop points away from the robot's base throughout, its yaw about the vertical left free to keep
-// the reach.
+// the reach. An approach that presses on the person moves on to its next phase instead of pushing.
 #include <jaco_model/data.hpp>
 #include <memory>
 
