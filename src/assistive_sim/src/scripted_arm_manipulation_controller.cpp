@@ -29,9 +29,9 @@ Eigen::VectorXd ScriptedArmManipulationController::act(const Eigen::VectorXd& ob
   // Everything in the robot base frame.
   const Eigen::Vector3d up = rig.base.linear().transpose() * Eigen::Vector3d::UnitZ();
   auto horizontal = [&up](const Eigen::Vector3d& v) { return v - v.dot(up) * up; };
-  const Eigen::Vector3d elbow = observation.segment<3>(Obs::kLandmarks + 3);
-  const Eigen::Vector3d wrist = observation.segment<3>(Obs::kLandmarks + 6);
-  const Eigen::Vector3d waist = observation.segment<3>(Obs::kLandmarks + 12);
+  const Eigen::Vector3d elbow = observation.segment<3>(Obs::kElbow);
+  const Eigen::Vector3d wrist = observation.segment<3>(Obs::kWrist);
+  const Eigen::Vector3d waist = observation.segment<3>(Obs::kWaist);
   const Eigen::Vector3d scooped = elbow + config_.forearm_fraction * (wrist - elbow);
   const Eigen::Vector3d outward = horizontal(scooped).normalized();  // away from the base
   const Eigen::Vector3d centre = tool * props::scooper_bowl_centre();

@@ -171,8 +171,7 @@ TEST_F(ArmManipulationTaskTest, ContactForcesFeedTheObservationAndThePreferenceT
     const Eigen::Isometry3d& tool = data.frame_poses[rig.tool_frame];
     ToolIkStep step;
     step.point_offset = tool.linear() * Eigen::Vector3d(0.05, 0.0, 0.0);  // the scoop's tip
-    step.position_error =
-        obs.segment<3>(O::kLandmarks + 3) - (tool.translation() + step.point_offset);
+    step.position_error = obs.segment<3>(O::kElbow) - (tool.translation() + step.point_offset);
     if (step.position_error.norm() > 0.03) step.position_error *= 0.03 / step.position_error.norm();
     step.free_axis = Eigen::Vector3d::Zero();
     step.rotation_error = Eigen::Vector3d::Zero();

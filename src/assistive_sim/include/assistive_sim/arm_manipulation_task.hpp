@@ -61,11 +61,14 @@ struct ArmManipulationConfig {
 
 /// Observation layout (indices into the 31-d vector, robot base frame).
 struct ArmManipulationObservation {
-  static constexpr int kToolPose = 0;       // tool position (3) and quaternion x, y, z, w (4)
-  static constexpr int kJoints = 7;         // Jaco joints 1..7, wrapped to [-pi, pi)
-  static constexpr int kLandmarks = 14;     // right shoulder, elbow, wrist, stomach, waist (3 each)
-  static constexpr int kToolForce = 29;     // tool contact normal force with anything, N
-  static constexpr int kForceOnHuman = 30;  // robot and tool normal force on the person, N
+  static constexpr int kToolPose = 0;    // tool position (3) and quaternion x, y, z, w (4)
+  static constexpr int kJoints = 7;      // Jaco joints 1..7, wrapped to [-pi, pi)
+  static constexpr int kLandmarks = 14;  // right shoulder, elbow, wrist, stomach, waist (3 each)
+  static constexpr int kElbow = kLandmarks + 3;   // of them, the elbow
+  static constexpr int kWrist = kLandmarks + 6;   // the wrist
+  static constexpr int kWaist = kLandmarks + 12;  // the waist
+  static constexpr int kToolForce = 29;           // tool contact normal force with anything, N
+  static constexpr int kForceOnHuman = 30;        // robot and tool normal force on the person, N
   static constexpr int kSize = 31;
 };
 
