@@ -159,12 +159,13 @@ TEST_F(ArmManipulationTaskTest, ContactForcesFeedTheObservationAndThePreferenceT
   ArmManipulationTask task(assets_);
   Eigen::VectorXd obs;
   StepInfo info;
-  // Seed 1002 (a base near the arm): steer the scoop's tip onto the elbow until it presses.
+  // Seed 1002 (a base near the arm): steer the scoop's tip onto the elbow until it presses harder
+  // than the 10 N above which the other tasks penalise the tool's force.
   task.reset(1002, obs);
   const RobotRig& rig = assets_->robot;
   jaco_model::Data data(rig.kinematics);
   Eigen::VectorXd q = rig.nominal_kinematics_q();
-  for (int s = 0; s < 80 && info.force_on_human <= 1.0; ++s) {
+  for (int s = 0; s < 80 && info.force_on_human <= 10.0; ++s) {
     for (int a = 0; a < 7; ++a) q[rig.arm_kinematics_index[a]] = obs[O::kJoints + a];
     const jaco_model::Matrix6Xd& jacobian =
         jaco_model::frame_jacobian(rig.kinematics, data, q, rig.tool_frame);
@@ -177,11 +178,14 @@ TEST_F(ArmManipulationTaskTest, ContactForcesFeedTheObservationAndThePreferenceT
     step.rotation_error = Eigen::Vector3d::Zero();
     task.step(tool_ik_action(rig, jacobian, step, assets_->config.gains), obs, info);
   }
-  EXPECT_GT(info.force_on_human, 1.0);
+  EXPECT_GT(info.force_on_human, 10.0);
   EXPECT_EQ(obs[O::kForceOnHuman], info.force_on_human);
   EXPECT_GT(obs[O::kToolForce], 0.0);
   EXPECT_LT(info.term("preference_high_pressure"), 0.0);  // tool force / its contact points
   EXPECT_LE(info.term("preference_force_nontarget"), 0.0);
+  // arm_manipulation.py passes no tool force at target: lifting the arm is not penalised as a
+  // high force, only through the pressure.
+  EXPECT_EQ(info.term("preference_high_target_force"), 0.0);
   task.reset(1001, obs);
   task.step(Eigen::VectorXd::Zero(7), obs, info);
   EXPECT_EQ(info.force_on_human, 0.0);
