@@ -92,6 +92,28 @@ TEST(PipelineConfig, EveryShippedAblationLoadsAndKeepsItsTasksEveningPpoAndEvalu
   EXPECT_GE(ablations, 9);
 }
 
+TEST(PipelineConfig, EveryShippedFaithfulnessCheckChangesOnlyPpoAgainstTheEveningPreset) {
+  // config/faithfulness/: the evening preset with another PPO, to ask whether PPO is the reason a
+  // task's success rate differs from the paper's; everything else is the evening preset's.
+  int checks = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kConfigDir / "faithfulness")) {
+    const distill_pipeline::PipelineConfig config =
+        distill_pipeline::load_pipeline_config(entry.path());
+    const distill_pipeline::PipelineConfig evening = distill_pipeline::load_pipeline_config(
+        distill_pipeline::preset_path(kConfigDir, config.task, "evening"));
+    EXPECT_EQ(entry.path().filename().string().rfind(config.task + "_", 0), 0u) << entry.path();
+    EXPECT_EQ(config.seed, evening.seed) << entry.path();
+    EXPECT_EQ(config.env.terminate_on_success, evening.env.terminate_on_success) << entry.path();
+    EXPECT_EQ(config.ppo.total_timesteps, evening.ppo.total_timesteps) << entry.path();
+    EXPECT_NE(ppo::to_yaml(config.ppo), ppo::to_yaml(evening.ppo)) << entry.path();
+    EXPECT_EQ(config.collect.target_successes, evening.collect.target_successes) << entry.path();
+    EXPECT_EQ(config.eval.episodes, evening.eval.episodes) << entry.path();
+    EXPECT_EQ(config.eval.first_seed, evening.eval.first_seed) << entry.path();
+    ++checks;
+  }
+  EXPECT_GE(checks, 1);
+}
+
 TEST(PipelineConfig, SetSeedMovesEveryDerivedSeed) {
   distill_pipeline::PipelineConfig config;
   config.bc.emplace();
@@ -149,9 +171,9 @@ TEST(PipelineConfig, NamesTheFileAndFieldOfEveryBadValue) {
   EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
               fails_with(name(path) + "ddpm.sampler must be ddim or ddpm (got 'euler')"));
   path = edited_preset("  mode: stochastic", "  mode: greedy");
-  EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
-              fails_with(name(path) +
-                         "collect.mode must be deterministic or stochastic (got 'greedy')"));
+  EXPECT_THAT(
+      [&] { distill_pipeline::load_pipeline_config(path); },
+      fails_with(name(path) + "collect.mode must be deterministic or stochastic (got 'greedy')"));
   path = edited_preset("  total_timesteps: 1600", "  total_timesteps: 1600\n  seed: 3");
   EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
               fails_with(name(path) + "ppo.seed must not be set"));
@@ -162,8 +184,9 @@ TEST(PipelineConfig, NamesTheFileAndFieldOfEveryBadValue) {
   EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
               fails_with(name(path) + "bc.hidden must be a non-empty list of integers"));
   path = edited_preset("  hidden: \\[32, 32\\]", "  hidden: [32, 0]");
-  EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
-              fails_with(name(path) + "bc.hidden must be a list of integers in [1, 65536] (got '0'"));
+  EXPECT_THAT(
+      [&] { distill_pipeline::load_pipeline_config(path); },
+      fails_with(name(path) + "bc.hidden must be a list of integers in [1, 65536] (got '0'"));
   path = edited_preset("  hidden: \\[32, 32\\]", "  hidden: [32]\n  dropout: 0.1");
   EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
               fails_with(name(path) + "bc.dropout is not a known field"));
