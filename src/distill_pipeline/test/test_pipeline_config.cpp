@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <regex>
 #include <sstream>
 
@@ -32,6 +33,25 @@ std::filesystem::path edited_preset(const std::string& pattern, const std::strin
 
 testing::Matcher<std::function<void()>> fails_with(const std::string& message) {
   return testing::ThrowsMessage<std::invalid_argument>(testing::HasSubstr(message));
+}
+
+// Every config shipped in config/<folder>/, each with the evening preset of its task and its path;
+// each file is named after its task. Returns how many there were.
+int for_each_shipped_variant(const std::string& folder,
+                             const std::function<void(const distill_pipeline::PipelineConfig&,
+                                                      const distill_pipeline::PipelineConfig&,
+                                                      const std::filesystem::path&)>& check) {
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kConfigDir / folder)) {
+    const distill_pipeline::PipelineConfig config =
+        distill_pipeline::load_pipeline_config(entry.path());
+    const distill_pipeline::PipelineConfig evening = distill_pipeline::load_pipeline_config(
+        distill_pipeline::preset_path(kConfigDir, config.task, "evening"));
+    EXPECT_EQ(entry.path().filename().string().rfind(config.task + "_", 0), 0u) << entry.path();
+    check(config, evening, entry.path());
+    ++count;
+  }
+  return count;
 }
 
 TEST(PipelineConfig, EveryShippedPresetLoadsAndRoundTripsThroughItsCanonicalYaml) {
@@ -75,42 +95,30 @@ TEST(PipelineConfig, PaperAndEveningPresetsCarryThePapersBudgets) {
 }
 
 TEST(PipelineConfig, EveryShippedAblationLoadsAndKeepsItsTasksEveningPpoAndEvaluation) {
-  int ablations = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(kConfigDir / "ablations")) {
-    const distill_pipeline::PipelineConfig config =
-        distill_pipeline::load_pipeline_config(entry.path());
-    const distill_pipeline::PipelineConfig evening = distill_pipeline::load_pipeline_config(
-        distill_pipeline::preset_path(kConfigDir, config.task, "evening"));
-    // --reuse needs the evening run's PPO stage: same task, seed, env and ppo section.
-    EXPECT_EQ(entry.path().filename().string().rfind(config.task + "_", 0), 0u) << entry.path();
-    EXPECT_EQ(config.seed, evening.seed) << entry.path();
-    EXPECT_EQ(ppo::to_yaml(config.ppo), ppo::to_yaml(evening.ppo)) << entry.path();
-    EXPECT_EQ(config.eval.episodes, evening.eval.episodes) << entry.path();
-    EXPECT_EQ(config.eval.first_seed, evening.eval.first_seed) << entry.path();
-    ++ablations;
-  }
+  const int ablations = for_each_shipped_variant(
+      "ablations", [](const auto& config, const auto& evening, const auto& path) {
+        // --reuse needs the evening run's PPO stage: same task, seed, env and ppo section.
+        EXPECT_EQ(config.seed, evening.seed) << path;
+        EXPECT_EQ(ppo::to_yaml(config.ppo), ppo::to_yaml(evening.ppo)) << path;
+        EXPECT_EQ(config.eval.episodes, evening.eval.episodes) << path;
+        EXPECT_EQ(config.eval.first_seed, evening.eval.first_seed) << path;
+      });
   EXPECT_GE(ablations, 9);
 }
 
 TEST(PipelineConfig, EveryShippedFaithfulnessCheckChangesOnlyPpoAgainstTheEveningPreset) {
   // config/faithfulness/: the evening preset with another PPO, to ask whether PPO is the reason a
   // task's success rate differs from the paper's; everything else is the evening preset's.
-  int checks = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(kConfigDir / "faithfulness")) {
-    const distill_pipeline::PipelineConfig config =
-        distill_pipeline::load_pipeline_config(entry.path());
-    const distill_pipeline::PipelineConfig evening = distill_pipeline::load_pipeline_config(
-        distill_pipeline::preset_path(kConfigDir, config.task, "evening"));
-    EXPECT_EQ(entry.path().filename().string().rfind(config.task + "_", 0), 0u) << entry.path();
-    EXPECT_EQ(config.seed, evening.seed) << entry.path();
-    EXPECT_EQ(config.env.terminate_on_success, evening.env.terminate_on_success) << entry.path();
-    EXPECT_EQ(config.ppo.total_timesteps, evening.ppo.total_timesteps) << entry.path();
-    EXPECT_NE(ppo::to_yaml(config.ppo), ppo::to_yaml(evening.ppo)) << entry.path();
-    EXPECT_EQ(config.collect.target_successes, evening.collect.target_successes) << entry.path();
-    EXPECT_EQ(config.eval.episodes, evening.eval.episodes) << entry.path();
-    EXPECT_EQ(config.eval.first_seed, evening.eval.first_seed) << entry.path();
-    ++checks;
-  }
+  const int checks = for_each_shipped_variant(
+      "faithfulness", [](const auto& config, const auto& evening, const auto& path) {
+        EXPECT_EQ(config.seed, evening.seed) << path;
+        EXPECT_EQ(config.env.terminate_on_success, evening.env.terminate_on_success) << path;
+        EXPECT_EQ(config.ppo.total_timesteps, evening.ppo.total_timesteps) << path;
+        EXPECT_NE(ppo::to_yaml(config.ppo), ppo::to_yaml(evening.ppo)) << path;
+        EXPECT_EQ(config.collect.target_successes, evening.collect.target_successes) << path;
+        EXPECT_EQ(config.eval.episodes, evening.eval.episodes) << path;
+        EXPECT_EQ(config.eval.first_seed, evening.eval.first_seed) << path;
+      });
   EXPECT_GE(checks, 1);
 }
 
