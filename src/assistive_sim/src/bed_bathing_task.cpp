@@ -25,6 +25,8 @@ const std::string kName = "bed_bathing";
 // furniture, the frozen person) only the robot.
 constexpr int kGroupRobot = 1, kGroupStatic = 2;
 constexpr int kMaskAll = -1;
+// The person's chest: the root of its body description (PyBullet's base link, -1).
+constexpr int kPersonBaseLink = 0;
 
 }  // namespace
 
@@ -54,8 +56,8 @@ int clean_targets(const std::vector<Eigen::Vector3d>& contacts,
                                 std::to_string(cleaned.size()));
   }
   if (!(radius > 0)) {
-    throw std::invalid_argument("clean_targets: radius must be > 0 (got " +
-                                std::to_string(radius) + ")");
+    throw std::invalid_argument("clean_targets: radius must be > 0 (got " + std::to_string(radius) +
+                                ")");
   }
   const double radius2 = radius * radius;
   int count = 0;
@@ -140,20 +142,22 @@ void body_contact_points(const FclBody& cloth, const FclBody& human, int max_per
       if (patch && capsule_box_patch(b.object, a.object, patch->spacing, patch->gap, out)) continue;
       fcl::CollisionResultd result;
       fcl::collide(&a.object, &b.object, request, result);
-      for (std::size_t c = 0; c < result.numContacts(); ++c) out.push_back(result.getContact(c).pos);
+      for (std::size_t c = 0; c < result.numContacts(); ++c)
+        out.push_back(result.getContact(c).pos);
     }
   }
 }
 
 void manifold_cloth_points(const std::vector<ManifoldContact>& tool_person, int cloth_child,
-                           double max_distance, std::vector<Eigen::Vector3d>& out) {
+                           int base_link, double max_distance, std::vector<Eigen::Vector3d>& out) {
   if (!(max_distance >= 0)) {
     throw std::invalid_argument("manifold_cloth_points: max_distance must be >= 0 (got " +
                                 std::to_string(max_distance) + ")");
   }
   out.clear();
   for (const ManifoldContact& contact : tool_person) {
-    if (contact.child_a == cloth_child && contact.distance <= max_distance) {
+    if (contact.child_a == cloth_child && contact.b.link != base_link &&
+        contact.distance <= max_distance) {
       out.push_back(contact.on_b);
     }
   }
@@ -389,8 +393,8 @@ double BedBathingTask::step(const Eigen::VectorXd& action, Eigen::VectorXd& obse
   wiper_fcl_.set_link_poses(tool_poses_);
   if (c.cloth_contact_source == ClothContactSource::kManifold) {
     world.contacts_between(kTool, kHuman, manifold_contacts_);
-    manifold_cloth_points(manifold_contacts_, props::kWiperClothShape, c.cloth_contact_distance,
-                          contacts_);
+    manifold_cloth_points(manifold_contacts_, props::kWiperClothShape, kPersonBaseLink,
+                          c.cloth_contact_distance, contacts_);
   } else {
     tool_poses_[0] = tool * props::wiper_cloth_frame();
     cloth_fcl_.set_link_poses(tool_poses_);

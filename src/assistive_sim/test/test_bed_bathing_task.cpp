@@ -77,9 +77,9 @@ TEST_F(BedBathingTaskTest, ObservationFollowsTheReferenceTwentyFourEntryLayout) 
     const double measured = task.robot().joint_position(assets_->robot.arm_joints[a]);
     EXPECT_NEAR(std::remainder(obs[O::kJoints + a] - measured, 2 * M_PI), 0.0, 1e-9);
   }
-  EXPECT_LT((obs.segment<3>(O::kShoulder) - to_robot * task.landmark(Landmark::kRightShoulder))
-                .norm(),
-            1e-9);
+  EXPECT_LT(
+      (obs.segment<3>(O::kShoulder) - to_robot * task.landmark(Landmark::kRightShoulder)).norm(),
+      1e-9);
   EXPECT_LT((obs.segment<3>(O::kElbow) - to_robot * task.landmark(Landmark::kRightElbow)).norm(),
             1e-9);
   EXPECT_LT((obs.segment<3>(O::kWrist) - to_robot * task.landmark(Landmark::kRightWrist)).norm(),
@@ -107,6 +107,8 @@ TEST_F(BedBathingTaskTest, TargetsLieOnTheSettledArmCapsulesOfEitherPerson) {
     const double upper_radius = sex == 0 ? 0.043 : 0.0355, fore_radius = sex == 0 ? 0.033 : 0.027;
     ASSERT_EQ(task.targets().size(), total);
     EXPECT_EQ(task.cleaned_count(), 0);
+    // The chest is the root of the person's description, the link whose contacts never clean.
+    EXPECT_EQ(assets_->humans.rigs[sex].description.links[0].name, "chest");
     const Eigen::Vector3d shoulder = task.landmark(Landmark::kRightShoulder);
     const Eigen::Vector3d elbow = task.landmark(Landmark::kRightElbow);
     const Eigen::Vector3d wrist = task.landmark(Landmark::kRightWrist);
@@ -123,8 +125,7 @@ TEST_F(BedBathingTaskTest, TargetsLieOnTheSettledArmCapsulesOfEitherPerson) {
 }
 
 TEST(BedBathingWiping, CleansUncleanedTargetsStrictlyWithinTheRadiusOfAContact) {
-  const std::vector<Eigen::Vector3d> targets = {
-      {0, 0, 0}, {0.1, 0, 0}, {0.2, 0, 0}, {0.3, 0, 0}};
+  const std::vector<Eigen::Vector3d> targets = {{0, 0, 0}, {0.1, 0, 0}, {0.2, 0, 0}, {0.3, 0, 0}};
   std::vector<bool> cleaned(targets.size(), false);
   // One contact 24 mm from target 0, one exactly 25 mm from target 2 (not within), none near 3.
   EXPECT_EQ(clean_targets({{0.024, 0, 0}, {0.2, 0.025, 0}}, targets, 0.025, cleaned), 1);
@@ -212,9 +213,11 @@ TEST(BedBathingWiping, WithoutAPatchOnlyAnOverlapTouchesAndFclGivesOnePointPerSh
 }
 
 TEST(BedBathingWiping, ManifoldPointsAreThePersonsSideOfTheClothShapeWithinTheDistance) {
-  auto point = [](int child, double distance, double y) {
+  const int chest = 0, upper_arm = 5;
+  auto point = [](int child, double distance, double y, int person_link) {
     ManifoldContact contact;
     contact.child_a = child;
+    contact.b.link = person_link;
     contact.distance = distance;
     contact.on_a = Eigen::Vector3d(0, y, 0.05);
     contact.on_b = Eigen::Vector3d(0, y, 0.04);
@@ -222,19 +225,21 @@ TEST(BedBathingWiping, ManifoldPointsAreThePersonsSideOfTheClothShapeWithinTheDi
   };
   const int cloth = props::kWiperClothShape;
   const std::vector<ManifoldContact> tool_person = {
-      point(cloth, -0.002, 0.01),   // pressed in: counts
-      point(cloth, 0.0009, 0.02),   // resting within the threshold: counts
-      point(cloth, 0.0011, 0.03),   // beyond it
-      point(cloth - 1, -0.001, 0.04),  // the plate, not the cloth
+      point(cloth, -0.002, 0.01, upper_arm),      // pressed in: counts
+      point(cloth, 0.0009, 0.02, upper_arm),      // resting within the threshold: counts
+      point(cloth, 0.0011, 0.03, upper_arm),      // beyond it
+      point(cloth - 1, -0.001, 0.04, upper_arm),  // the plate, not the cloth
+      point(cloth, -0.002, 0.05, chest),          // bed_bathing.py skips the body's base link
   };
   std::vector<Eigen::Vector3d> contacts;
-  manifold_cloth_points(tool_person, cloth, 0.001, contacts);
+  manifold_cloth_points(tool_person, cloth, chest, 0.001, contacts);
   ASSERT_EQ(contacts.size(), 2u);
   EXPECT_EQ(contacts[0], Eigen::Vector3d(0, 0.01, 0.04));  // the person's side
   EXPECT_EQ(contacts[1], Eigen::Vector3d(0, 0.02, 0.04));
-  manifold_cloth_points({}, cloth, 0.001, contacts);
+  manifold_cloth_points({}, cloth, chest, 0.001, contacts);
   EXPECT_TRUE(contacts.empty());
-  EXPECT_THROW(manifold_cloth_points(tool_person, cloth, -1e-3, contacts), std::invalid_argument);
+  EXPECT_THROW(manifold_cloth_points(tool_person, cloth, chest, -1e-3, contacts),
+               std::invalid_argument);
   // The default is the reference's own predicate, at PyBullet's breaking threshold for the cloth.
   EXPECT_EQ(BedBathingConfig().cloth_contact_source, ClothContactSource::kManifold);
   EXPECT_NEAR(BedBathingConfig().cloth_contact_distance,

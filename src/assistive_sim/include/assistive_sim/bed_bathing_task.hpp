@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "assistive_sim/base_placement.hpp"
-#include "assistive_sim/bed_task_episode.hpp"
 #include "assistive_sim/bed_scene.hpp"
+#include "assistive_sim/bed_task_episode.hpp"
 #include "assistive_sim/human_preferences.hpp"
 #include "assistive_sim/human_rig.hpp"
 #include "assistive_sim/impairment.hpp"
@@ -43,10 +43,10 @@ enum class ClothContactSource {
 
 /// Every constant of the task, with its source.
 struct BedBathingConfig {
-  RobotGains gains;              // jaco.py defaults (kp 0.05, force 1): bed_bathing.py sets none
-  double finger_opening = 1.10;  // rad, §4.3 wiper
+  RobotGains gains;                 // jaco.py defaults (kp 0.05, force 1): bed_bathing.py sets none
+  double finger_opening = 1.10;     // rad, §4.3 wiper
   double wiper_link_inertia = 1.0;  // kg m^2, each wiper link's ixx = iyy = izz (wiper.urdf)
-  BedSceneConfig bed;            // bed_bathing.py scene: its defaults are Bed Bathing's
+  BedSceneConfig bed;               // bed_bathing.py scene: its defaults are Bed Bathing's
   // Start pose and base search (§2.3)
   Eigen::Vector3d start_position{-0.6, 0.2, 1.0};  // end effector, world
   double start_jitter = 0.05;                      // m, U(+-) per axis
@@ -66,14 +66,14 @@ struct BedBathingConfig {
   // threshold for the cloth link (Bullet's relative threshold, 0.02 x the shape's angular motion
   // disc: 0.02 x 0.0493 m, the half diagonal of the 0.09 x 0.04 x 0.005 m box).
   double cloth_contact_distance = 0.001;  // m
-  int cloth_contacts = 8;        // kOverlap, kPatch: FCL contact points asked per shape pair
+  int cloth_contacts = 8;            // kOverlap, kPatch: FCL contact points asked per shape pair
   ContactPatch cloth_contact_patch;  // kPatch
   // config.ini [bed_bathing]
   double distance_weight = 1.0;
   double action_weight = 0.01;
-  double wiping_reward_weight = 5.0;     // per target cleaned
-  double task_success_threshold = 0.3;   // share of the targets cleaned
-  HumanPreferenceWeights preferences;    // config.ini [human_preferences]
+  double wiping_reward_weight = 5.0;    // per target cleaned
+  double task_success_threshold = 0.3;  // share of the targets cleaned
+  HumanPreferenceWeights preferences;   // config.ini [human_preferences]
 
   /// Targets to clean for success: ceil(threshold x targets), 39 of 129 (male), 28 of 91.
   int success_count(int targets) const;
@@ -81,11 +81,11 @@ struct BedBathingConfig {
 
 /// Observation layout (indices into the 24-d vector, robot base frame; §1.5).
 struct BedBathingObservation {
-  static constexpr int kClothPose = 0;   // cloth (wiper link 1) position (3), quaternion x y z w (4)
-  static constexpr int kJoints = 7;      // Jaco joints 1..7, wrapped to [-pi, pi)
-  static constexpr int kShoulder = 14;   // right shoulder (human link 5) position
-  static constexpr int kElbow = 17;      // right elbow (link 7) position
-  static constexpr int kWrist = 20;      // right wrist (link 9) position
+  static constexpr int kClothPose = 0;  // cloth (wiper link 1) position (3), quaternion x y z w (4)
+  static constexpr int kJoints = 7;     // Jaco joints 1..7, wrapped to [-pi, pi)
+  static constexpr int kShoulder = 14;  // right shoulder (human link 5) position
+  static constexpr int kElbow = 17;     // right elbow (link 7) position
+  static constexpr int kWrist = 20;     // right wrist (link 9) position
   static constexpr int kToolForce = 23;  // wiper contact normal force with anything, N
   static constexpr int kSize = 24;
 };
@@ -125,9 +125,11 @@ void body_contact_points(const FclBody& cloth, const FclBody& human, int max_per
 /// The cloth's contact points on the person from the manifold points between the tool (side a)
 /// and the person (side b), overwriting `out`: the person's side of every point on the tool's
 /// child shape `cloth_child` within `max_distance` (PyBullet getContactPoints' positionOnB for
-/// the cloth link). Throws std::invalid_argument on max_distance < 0.
+/// the cloth link), except those on the person's link `base_link`: bed_bathing.py skips contacts
+/// with the body's base (the chest, PyBullet link -1). Throws std::invalid_argument on
+/// max_distance < 0.
 void manifold_cloth_points(const std::vector<ManifoldContact>& tool_person, int cloth_child,
-                           double max_distance, std::vector<Eigen::Vector3d>& out);
+                           int base_link, double max_distance, std::vector<Eigen::Vector3d>& out);
 
 /// Signed distance between two FCL bodies: the smallest surface distance, or minus the deepest
 /// penetration when they overlap (PyBullet getClosestPoints' distance).
@@ -165,7 +167,7 @@ class BedBathingTask final : public Task {
 
   /// Read access for tests and the scripted controller (valid after reset()).
   const BedBathingAssets& assets() const { return *assets_; }
-  Eigen::Vector3d landmark(human_model::Landmark landmark) const;  // world
+  Eigen::Vector3d landmark(human_model::Landmark landmark) const;           // world
   const std::vector<Eigen::Vector3d>& targets() const { return targets_; }  // world
   const std::vector<bool>& cleaned() const { return cleaned_; }
   int cleaned_count() const { return cleaned_count_; }
