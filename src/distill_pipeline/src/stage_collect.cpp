@@ -1,12 +1,15 @@
 // Stage collect: D = stochastic roll-outs of the trained PPO policy from seeds first_seed,
-// first_seed + 1, ..., until collect.target_successes successes or collect.max_episodes.
+// first_seed + 1, ..., until collect.target_successes successes or collect.max_episodes, or
+// until the filter's minimum is out of reach (the run would fail there after hours of roll-outs).
 #include <algorithm>
 #include <cstdio>
+#include <string>
 
 #include "distill_pipeline/progress.hpp"
 #include "distill_pipeline/sim_ppo_env.hpp"
 #include "distill_pipeline/stages.hpp"
 #include "distill_pipeline/trajectory_dataset.hpp"
+#include "eval/wilson_interval.hpp"
 #include "ppo/evaluate.hpp"
 #include "ppo/seeding.hpp"
 
@@ -15,10 +18,43 @@ namespace distill_pipeline {
 namespace {
 
 // Roll-outs per batch: enough to keep the threads busy; the stop rule below makes the result
-// independent of it.
+// independent of it (the early stop, checked between batches, only ends runs that the filter
+// then fails).
 constexpr int kBatchEpisodes = 64;
 // Episodes played side by side within a batch (envs built per batch).
 constexpr int kEnvsPerBatch = 16;
+
+// Successes the filter still needs from the roll-outs: filter.min_trajectories less those PPO
+// met while training (when kept); 0 when the filter fills up with failures instead of failing.
+int successes_needed_by_the_filter(const StageContext& context) {
+  const PipelineConfig& config = context.config;
+  if (config.filter.fill_with_best_returns) return 0;
+  int from_training = 0;
+  if (config.collect.keep_training_successes) {
+    from_training =
+        static_cast<int>(read_trajectory_dataset(context.run.path(run_files::kTrainingSuccesses))
+                             .trajectories.size());
+  }
+  return std::max(0, config.filter.min_trajectories - from_training);
+}
+
+// Whether the `needed` successes are out of reach: even at the upper end of the 95 % Wilson
+// interval of the success rate so far, the roll-outs left would not bring them. Writes why.
+bool out_of_reach(int successes, int episodes, int max_episodes, int needed, std::string& why) {
+  if (successes >= needed || episodes == 0) return false;
+  const double rate = eval::wilson_interval(successes, episodes).upper;
+  const double reachable = successes + rate * (max_episodes - episodes);
+  if (reachable >= needed) return false;
+  char text[320];
+  std::snprintf(text, sizeof text,
+                "stopped early: %d successes in %d roll-outs; at %.4f, the upper end of the "
+                "95 %% interval of that rate, the %d roll-outs left to collect.max_episodes would "
+                "bring about %.0f, short of the %d the filter needs (filter.min_trajectories "
+                "less the training successes kept)",
+                successes, episodes, rate, max_episodes - episodes, reachable, needed);
+  why = text;
+  return true;
+}
 
 }  // namespace
 
@@ -32,8 +68,11 @@ std::vector<std::string> run_collect_stage(const StageContext& context) {
   dataset.env_args = env_args_json(config);
   int successes = 0;
   int episodes = 0;
+  const int needed = successes_needed_by_the_filter(context);
+  std::string stopped_early;
   Progress progress(context.log, "collect", "successes", collect.target_successes);
-  while (successes < collect.target_successes && episodes < collect.max_episodes) {
+  while (successes < collect.target_successes && episodes < collect.max_episodes &&
+         !out_of_reach(successes, episodes, collect.max_episodes, needed, stopped_early)) {
     ppo::EvalRequest request;
     const int count = std::min(kBatchEpisodes, collect.max_episodes - episodes);
     request.seeds = ppo::seed_range(collect.first_seed + episodes, count);
@@ -58,9 +97,14 @@ std::vector<std::string> run_collect_stage(const StageContext& context) {
                   static_cast<double>(successes) / episodes);
     progress.update(successes, detail);
   }
-  context.log << "[collect] " << successes << " successes in " << episodes << " roll-outs"
-              << (successes < collect.target_successes ? " (stopped at collect.max_episodes)" : "")
-              << std::endl;
+  if (!stopped_early.empty()) {
+    context.log << "[collect] " << stopped_early << std::endl;
+  } else {
+    context.log << "[collect] " << successes << " successes in " << episodes << " roll-outs"
+                << (successes < collect.target_successes ? " (stopped at collect.max_episodes)"
+                                                         : "")
+                << std::endl;
+  }
   write_trajectory_dataset(context.run.path(run_files::kRollouts), dataset);
   return {run_files::kRollouts};
 }

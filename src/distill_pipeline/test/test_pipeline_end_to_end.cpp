@@ -239,6 +239,30 @@ TEST(PipelineEndToEnd, AnAblationOfTheDdpmSectionReusesPpoAndTheDataOfAnotherRun
     std::filesystem::remove_all(dir);
 }
 
+TEST(PipelineEndToEnd, CollectStopsOnceTheFiltersMinimumIsOutOfReachAndTheFilterFails) {
+  // 200 successes needed, 256 roll-outs allowed: after the first batch of 64 even a success on
+  // every roll-out left (192) could not bring them, so collect stops there instead of rolling out
+  // the rest, and the filter fails as it would have at the end.
+  const auto out = scratch_dir("out_of_reach");
+  std::ostringstream log;
+  distill_pipeline::RunRequest request = tiny_request(out);
+  request.log = &log;
+  request.config.collect.target_successes = 200;
+  request.config.collect.max_episodes = 256;
+  request.config.collect.keep_training_successes = false;
+  request.config.filter.max_trajectories = 200;
+  request.config.filter.min_trajectories = 200;
+  request.config.filter.fill_with_best_returns = false;
+  EXPECT_THAT([&] { distill_pipeline::run_pipeline(request); },
+              testing::ThrowsMessage<std::runtime_error>(
+                  testing::HasSubstr("fewer than filter.min_trajectories = 200")));
+  EXPECT_THAT(log.str(), testing::HasSubstr("[collect] stopped early: "));
+  EXPECT_THAT(log.str(), testing::HasSubstr("the filter needs"));
+  EXPECT_EQ(distill_pipeline::read_trajectory_dataset(out / files::kRollouts).trajectories.size(),
+            64u);
+  std::filesystem::remove_all(out);
+}
+
 TEST(PipelineEndToEnd, AnUnreadableCheckpointIsReportedByNameWithStatusTwo) {
   const auto out = scratch_dir("corrupt");
   distill_pipeline::RunRequest request = tiny_request(out);
