@@ -373,22 +373,24 @@ double ArmManipulationTask::step(const Eigen::VectorXd& action, Eigen::VectorXd&
 
   info.reward_terms.clear();
   info.reward_terms.push_back({"distance_human", c.distance_human_weight * score});
-  // The single tool plays both of the original's tools: 2 x 0.25 on the tool-elbow distance.
+  // The single Jaco and its one tool play both of arm_manipulation.py's "tools" (right and left),
+  // so every per-tool term counts twice: 2 x 0.25 on the tool-elbow distance, and below.
+  constexpr double kTools = 2.0;
   info.reward_terms.push_back(
-      {"distance_end_effector", -2.0 * c.distance_end_effector_weight * tool_to_elbow});
+      {"distance_end_effector", -kTools * c.distance_end_effector_weight * tool_to_elbow});
   info.reward_terms.push_back({"action", -c.action_weight * action.norm()});
-  // arm_manipulation.py's human_preferences call: the single Jaco is both "tools", so the
-  // end-effector speed and the tool pressure are summed twice; it passes no tool force at target,
-  // so the high-target-force term is 0 however hard the scoop lifts (env.py's default 0 < 10 N).
+  // arm_manipulation.py's human_preferences call sums the end-effector speed and the tool
+  // pressure over both "tools"; it passes no tool force at target, so the high-target-force term
+  // is 0 however hard the scoop lifts (env.py's default 0 < 10 N).
   HumanPreferenceInputs preference;
   preference.end_effector_speed =
-      2.0 * robot.link_linear_velocity(assets_->robot.end_effector_link).norm();
+      kTools * robot.link_linear_velocity(assets_->robot.end_effector_link).norm();
   preference.nontarget_force = robot_on_human;  // total - tools
   preference.tool_force = 0.0;
   append_human_preference_terms(c.preferences, preference, info.reward_terms);
   const double pressure = pressure_points > 0 ? tool_on_human / pressure_points : 0.0;
   info.reward_terms.push_back(
-      {"preference_high_pressure", -c.preferences.high_pressures_weight * 2.0 * pressure});
+      {"preference_high_pressure", -c.preferences.high_pressures_weight * kTools * pressure});
   double reward = 0.0;
   for (const RewardTerm& t : info.reward_terms) reward += t.value;
   info.food_in_mouth = 0;

@@ -45,14 +45,16 @@ bool out_of_reach(int successes, int episodes, int max_episodes, int needed, std
   const double rate = eval::wilson_interval(successes, episodes).upper;
   const double reachable = successes + rate * (max_episodes - episodes);
   if (reachable >= needed) return false;
-  char text[320];
-  std::snprintf(text, sizeof text,
-                "stopped early: %d successes in %d roll-outs; at %.4f, the upper end of the "
-                "95 %% interval of that rate, the %d roll-outs left to collect.max_episodes would "
-                "bring about %.0f, short of the %d the filter needs (filter.min_trajectories "
-                "less the training successes kept)",
-                successes, episodes, rate, max_episodes - episodes, reachable, needed);
-  why = text;
+  char rate_text[16], reachable_text[24];
+  std::snprintf(rate_text, sizeof rate_text, "%.4f", rate);
+  std::snprintf(reachable_text, sizeof reachable_text, "%.0f", reachable);
+  why = "stopped early: " + std::to_string(successes) + " successes in " +
+        std::to_string(episodes) + " roll-outs; at " + rate_text +
+        ", the upper end of the 95 % interval of that rate, the " +
+        std::to_string(max_episodes - episodes) +
+        " roll-outs left to collect.max_episodes would bring about " + reachable_text +
+        ", short of the " + std::to_string(needed) +
+        " the filter needs (filter.min_trajectories less the training successes kept)";
   return true;
 }
 
