@@ -196,7 +196,7 @@ std::shared_ptr<const BedBathingAssets> BedBathingAssets::load(const BedBathingC
   assets->config = config;
   RobotRigOptions options;
   options.tool = jaco_model::jaco::Tool::kWiper;
-  options.tool_link = props::wiper(config.wiper_link_inertia);
+  options.tool_link = props::wiper(config.wiper_urdf_link_inertia);
   options.tool_name = "wiper";
   options.placement = jaco_model::jaco::Task::kBedBathing;
   options.finger_opening = config.finger_opening;
@@ -204,7 +204,7 @@ std::shared_ptr<const BedBathingAssets> BedBathingAssets::load(const BedBathingC
   assets->humans = HumanRigs::load();
   assets->furniture = BedFurniture::make();
   assets->wiper_fcl = std::make_shared<const FclShapes>(
-      props::single_link_body("wiper", props::wiper(config.wiper_link_inertia)));
+      props::single_link_body("wiper", props::wiper(config.wiper_urdf_link_inertia)));
   assets->cloth_fcl = std::make_shared<const FclShapes>(
       props::single_link_body("wiper_cloth", props::wiper_cloth()));
   return assets;

@@ -142,22 +142,26 @@ LinkDescription spoon() {
   // (36 x 54 mm at the rim). The floor plate is thick so that falling food cannot tunnel.
   const Eigen::Vector2d half_floor(0.011, 0.020);
   const double wall = 0.006, height = 0.012, floor = 0.015;
-  link.collision.push_back(Shape::box(
-      Eigen::Vector3d(2 * (half_floor.x() + wall), 2 * (half_floor.y() + wall), floor),
-      bowl_centre * at(0, 0, -0.5 * floor)));
+  link.collision.push_back(
+      Shape::box(Eigen::Vector3d(2 * (half_floor.x() + wall), 2 * (half_floor.y() + wall), floor),
+                 bowl_centre * at(0, 0, -0.5 * floor)));
   add_rectangular_walls(half_floor, height, wall, M_PI / 6, bowl_centre, link.collision);
   // Handle: from the back wall toward the gripper (world -y at the start pose).
   link.collision.push_back(
       Shape::box(Eigen::Vector3d(0.012, 0.08, 0.004), bowl_centre * at(0, -0.068, 0.004)));
-  link.com_frame = bowl_centre * at(0, -0.03, 0.004);
-  link.com_frame.linear() = Eigen::Matrix3d::Identity();
-  link.principal_inertia = box_inertia(link.mass, Eigen::Vector3d(0.046, 0.12, 0.02));
+  // PyBullet's createMultiBody (tool.py passes no inertial frame) puts the centre of mass at the
+  // mesh origin, the spoon frame's, and takes the inertia of the collision shape's bounding box
+  // (btCompoundShape::calculateLocalInertia): spoon_vhacd.obj at scale 0.08 spans 35.9 mm (x),
+  // 16.7 mm (y, out of the bowl) and 169.2 mm (z, from the tip 30 mm ahead of the origin back
+  // along the handle).
+  link.com_frame = Eigen::Isometry3d::Identity();
+  link.principal_inertia = box_inertia(link.mass, Eigen::Vector3d(0.0359, 0.0167, 0.1692));
   return link;
 }
 
 namespace {
 const Eigen::Vector3d kWiperHandle(0.04, 0.04, 0.06), kWiperPlate(0.10, 0.05, 0.01),
-    kWiperCloth(0.09, 0.04, 0.005);  // wiper.urdf box sizes, m
+    kWiperCloth(0.09, 0.04, 0.005);     // wiper.urdf box sizes, m
 constexpr double kWiperLinkMass = 0.1;  // kg, each of the three links
 }  // namespace
 
@@ -165,10 +169,10 @@ Eigen::Isometry3d wiper_cloth_frame() {
   return at(0, 0, -0.039);
 }
 
-LinkDescription wiper(double link_inertia) {
-  if (!(link_inertia > 0)) {
-    throw std::invalid_argument("props::wiper: link_inertia must be > 0 (got " +
-                                std::to_string(link_inertia) + ")");
+LinkDescription wiper(std::optional<double> urdf_link_inertia) {
+  if (urdf_link_inertia && !(*urdf_link_inertia > 0)) {
+    throw std::invalid_argument("props::wiper: urdf_link_inertia must be > 0 (got " +
+                                std::to_string(*urdf_link_inertia) + ")");
   }
   LinkDescription link;
   link.name = "wiper";
@@ -180,9 +184,13 @@ LinkDescription wiper(double link_inertia) {
   const double centre_z = (-0.01 - 0.035 - 0.039) / 3.0;
   link.com_frame = at(0, 0, centre_z);
   Eigen::Vector3d inertia = Eigen::Vector3d::Zero();
-  for (const double z : {-0.01, -0.035, -0.039}) {  // handle, plate, cloth
+  const std::pair<Eigen::Vector3d, double> links[] = {
+      {kWiperHandle, -0.01}, {kWiperPlate, -0.035}, {kWiperCloth, -0.039}};
+  for (const auto& [size, z] : links) {
     const double d2 = (z - centre_z) * (z - centre_z);
-    inertia += Eigen::Vector3d::Constant(link_inertia) + kWiperLinkMass * Eigen::Vector3d(d2, d2, 0);
+    const Eigen::Vector3d own = urdf_link_inertia ? Eigen::Vector3d::Constant(*urdf_link_inertia)
+                                                  : box_inertia(kWiperLinkMass, size);
+    inertia += own + kWiperLinkMass * Eigen::Vector3d(d2, d2, 0);
   }
   link.principal_inertia = inertia;
   return link;

@@ -31,21 +31,38 @@ double distance_to_line(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
   return (d - d.dot(axis) * axis).norm();
 }
 
-TEST(WiperTest, InertiaIsTheThreeUrdfLinksAboutTheirCommonCentreOfMass) {
-  const LinkDescription wiper = props::wiper(1.0);
+TEST(WiperTest, InertiaIsTheThreeLinksBoxesAboutTheirCommonCentreOfMass) {
+  // PyBullet's loadURDF (no URDF_USE_INERTIA_FROM_FILE) gives each link its collision box's
+  // inertia: handle 0.04 x 0.04 x 0.06, plate 0.10 x 0.05 x 0.01, cloth 0.09 x 0.04 x 0.005 m,
+  // 0.1 kg each, centres at z -0.01, -0.035, -0.039 (mean -0.028).
+  const LinkDescription wiper = props::wiper();
   EXPECT_DOUBLE_EQ(wiper.mass, 0.3);
-  // Handle, plate and cloth centres at z -0.01, -0.035, -0.039: mean -0.028.
   EXPECT_NEAR(wiper.com_frame.translation().z(), -0.028, 1e-12);
+  const double offsets = 0.1 * (0.018 * 0.018 + 0.007 * 0.007 + 0.011 * 0.011);
+  const double box = 0.1 / 12.0;
+  const double ixx = box * ((0.04 * 0.04 + 0.06 * 0.06) + (0.05 * 0.05 + 0.01 * 0.01) +
+                            (0.04 * 0.04 + 0.005 * 0.005));
+  const double iyy = box * ((0.04 * 0.04 + 0.06 * 0.06) + (0.10 * 0.10 + 0.01 * 0.01) +
+                            (0.09 * 0.09 + 0.005 * 0.005));
+  const double izz = box * ((0.04 * 0.04 + 0.04 * 0.04) + (0.10 * 0.10 + 0.05 * 0.05) +
+                            (0.09 * 0.09 + 0.04 * 0.04));
+  EXPECT_NEAR(wiper.principal_inertia.x(), ixx + offsets, 1e-12);
+  EXPECT_NEAR(wiper.principal_inertia.y(), iyy + offsets, 1e-12);
+  EXPECT_NEAR(wiper.principal_inertia.z(), izz, 1e-12);
+  EXPECT_FALSE(BedBathingConfig().wiper_urdf_link_inertia.has_value());
+}
+
+TEST(WiperTest, UrdfLinkInertiaReplacesEachLinksOwn) {
+  const LinkDescription wiper = props::wiper(1.0);  // wiper.urdf, URDF_USE_INERTIA_FROM_FILE
   const double offsets = 0.1 * (0.018 * 0.018 + 0.007 * 0.007 + 0.011 * 0.011);
   EXPECT_NEAR(wiper.principal_inertia.x(), 3.0 + offsets, 1e-12);
   EXPECT_NEAR(wiper.principal_inertia.y(), 3.0 + offsets, 1e-12);
   EXPECT_NEAR(wiper.principal_inertia.z(), 3.0, 1e-12);
-  EXPECT_EQ(BedBathingConfig().wiper_link_inertia, 1.0);  // wiper.urdf
   EXPECT_THROW(props::wiper(0.0), std::invalid_argument);
 }
 
 TEST(WiperTest, TheClothIsTheShapeNamedByKWiperClothShape) {
-  const LinkDescription wiper = props::wiper(1.0);
+  const LinkDescription wiper = props::wiper();
   ASSERT_GT(static_cast<int>(wiper.collision.size()), props::kWiperClothShape);
   const Shape& cloth = wiper.collision[static_cast<std::size_t>(props::kWiperClothShape)];
   EXPECT_TRUE(cloth.origin.isApprox(props::wiper_cloth_frame()));

@@ -3,9 +3,10 @@
 #include <cmath>
 #include <vector>
 
+#include "arm_configurations.hpp"
 #include "assistive_sim/env.hpp"
 #include "assistive_sim/feeding_task.hpp"
-#include "arm_configurations.hpp"
+#include "assistive_sim/props.hpp"
 #include "assistive_sim/vector_env.hpp"
 
 namespace assistive_sim {
@@ -17,6 +18,18 @@ class FeedingTaskTest : public testing::Test {
   static std::shared_ptr<const FeedingAssets> assets_;
 };
 std::shared_ptr<const FeedingAssets> FeedingTaskTest::assets_;
+
+TEST(SpoonTest, MassPropertiesAreThoseOfPyBulletsCreateMultiBodyOfTheSpoonMesh) {
+  // Centre of mass at the mesh origin (the spoon frame) and the inertia of the bounding box of
+  // spoon_vhacd.obj at scale 0.08 (35.9 x 16.7 x 169.2 mm), 1 kg.
+  const LinkDescription spoon = props::spoon();
+  EXPECT_DOUBLE_EQ(spoon.mass, 1.0);
+  EXPECT_TRUE(spoon.com_frame.isApprox(Eigen::Isometry3d::Identity()));
+  const double x2 = 0.0359 * 0.0359, y2 = 0.0167 * 0.0167, z2 = 0.1692 * 0.1692;
+  EXPECT_NEAR(spoon.principal_inertia.x(), (y2 + z2) / 12.0, 1e-15);
+  EXPECT_NEAR(spoon.principal_inertia.y(), (x2 + z2) / 12.0, 1e-15);
+  EXPECT_NEAR(spoon.principal_inertia.z(), (x2 + y2) / 12.0, 1e-15);
+}
 
 TEST_F(FeedingTaskTest, ObservationFollowsTheReferenceLayoutInTheRobotFrame) {
   FeedingTask task(assets_);

@@ -43,10 +43,13 @@ enum class ClothContactSource {
 
 /// Every constant of the task, with its source.
 struct BedBathingConfig {
-  RobotGains gains;                 // jaco.py defaults (kp 0.05, force 1): bed_bathing.py sets none
-  double finger_opening = 1.10;     // rad, §4.3 wiper
-  double wiper_link_inertia = 1.0;  // kg m^2, each wiper link's ixx = iyy = izz (wiper.urdf)
-  BedSceneConfig bed;               // bed_bathing.py scene: its defaults are Bed Bathing's
+  RobotGains gains;              // jaco.py defaults (kp 0.05, force 1): bed_bathing.py sets none
+  double finger_opening = 1.10;  // rad, §4.3 wiper
+  // Unset: each wiper link's inertia is its collision box's, as PyBullet's loadURDF without
+  // URDF_USE_INERTIA_FROM_FILE (tool.py) computes it; set: this ixx = iyy = izz in kg m^2 for
+  // each link (wiper.urdf's 1, the default from 2026-12-20 to 2026-12-21).
+  std::optional<double> wiper_urdf_link_inertia;
+  BedSceneConfig bed;  // bed_bathing.py scene: its defaults are Bed Bathing's
   // Start pose and base search (§2.3)
   Eigen::Vector3d start_position{-0.6, 0.2, 1.0};  // end effector, world
   double start_jitter = 0.05;                      // m, U(+-) per axis

@@ -2,6 +2,8 @@
 // Furniture, dishes and tools as simple documented geometry (boxes, cylinders, spheres), built in
 // code as single-link BodyDescriptions. Sizes follow the reference scene (assistive_gym.md §2.1)
 // where it gives them (table top, food); the rest are ordinary dimensions of the objects.
+#include <optional>
+
 #include "assistive_sim/body_description.hpp"
 
 namespace assistive_sim::props {
@@ -47,9 +49,12 @@ Eigen::Isometry3d spoon_bowl_frame();
 /// (the handle's): the handle box 0.04 x 0.04 x 0.06 m at z -0.01, the tool plate 0.10 x 0.05 x
 /// 0.01 m at z -0.035 and the cloth 0.09 x 0.04 x 0.005 m at z -0.039 (wiper_cloth_frame()),
 /// 1.5 mm proud of the plate. One rigid link whose inertia is the three links' about the common
-/// centre of mass, each link `link_inertia` (kg m^2) about each axis of its own centre
-/// (wiper.urdf: 1, which makes the wrist motors, force 1, slow to turn it).
-LinkDescription wiper(double link_inertia);
+/// centre of mass. Each link's own is its box's, as PyBullet's loadURDF computes it: without
+/// URDF_USE_INERTIA_FROM_FILE, which tool.py does not pass, it ignores the URDF's inertia and
+/// takes that of the link's collision shapes (URDF2Bullet, btCompoundShape::calculateLocalInertia).
+/// With `urdf_link_inertia` (kg m^2) each link has that about each axis of its own centre
+/// instead (wiper.urdf: 1, which makes the wrist motors, force 1, slow to turn it).
+LinkDescription wiper(std::optional<double> urdf_link_inertia = std::nullopt);
 
 /// Index of the cloth box among wiper()'s collision shapes (handle, plate, cloth): the child of
 /// the wiper's Bullet compound that wipes.
