@@ -35,7 +35,6 @@ LinkDescription link() {
   cup.name = "cup";
   cup.mass = 1.0;  // drinking.py tool mass
   const Eigen::Vector3d bottom = bottom_centre_in_tool();
-  const Eigen::Vector3d axis = Eigen::Vector3d::UnitY();
   const double height = (top_centre_in_tool() - bottom).norm();
   // Cup-local frame K: origin at the bottom centre, z along the cup axis (tool +y).
   Eigen::Isometry3d k = Eigen::Isometry3d::Identity();
@@ -51,13 +50,16 @@ LinkDescription link() {
   const double lean = std::atan((kTopRadius - kBottomRadius) * inscribed / height);
   props::add_polygon_walls(kSegments, kBottomRadius * inscribed, height, kWallThickness, lean,
                            M_PI / kSegments, k, cup.collision);
-  // Centre of mass half way up the axis; inertia of a thin-walled cylinder of the mean radius.
+  // PyBullet's createMultiBody (tool.py passes no inertial frame) puts the centre of mass at the
+  // mesh origin, the tool frame's, and takes the inertia of the collision shape's bounding box
+  // (btCompoundShape::calculateLocalInertia): plastic_coffee_cup_vhacd.obj at scale 0.045 spans
+  // 93.7 mm across (tool x and z) and 125.1 mm along the axis (tool y, from the mesh's bottom at
+  // the origin up to the rim).
   cup.com_frame = Eigen::Isometry3d::Identity();
-  cup.com_frame.translation() = bottom + 0.5 * height * axis;
-  const double r = 0.5 * (kBottomRadius + kTopRadius) + 0.5 * kWallThickness;
-  const double about_axis = cup.mass * r * r;
-  const double across = cup.mass * (0.5 * r * r + height * height / 12.0);
-  cup.principal_inertia = Eigen::Vector3d(across, about_axis, across);  // tool x, y (axis), z
+  const double across = 0.0937, along = 0.1251;
+  cup.principal_inertia = cup.mass / 12.0 *
+                          Eigen::Vector3d(along * along + across * across, 2 * across * across,
+                                          across * across + along * along);  // tool x, y (axis), z
   return cup;
 }
 

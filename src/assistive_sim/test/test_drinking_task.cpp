@@ -1,10 +1,10 @@
 #include <gtest/gtest.h>
 
+#include "arm_configurations.hpp"
 #include "assistive_sim/cup.hpp"
 #include "assistive_sim/drinking_task.hpp"
 #include "assistive_sim/env.hpp"
 #include "assistive_sim/task_registry.hpp"
-#include "arm_configurations.hpp"
 
 namespace assistive_sim {
 namespace {
@@ -31,6 +31,18 @@ TEST(CupTest, FrameAndCentresFollowDrinkingPy) {
                              Eigen::AngleAxisd(1.1, Eigen::Vector3d::UnitX()))
                                 .toRotationMatrix();
   EXPECT_NEAR(cup::roll_of(r), 1.1, 1e-12);
+}
+
+TEST(CupTest, MassPropertiesAreThoseOfPyBulletsCreateMultiBodyOfTheCupMesh) {
+  // Centre of mass at the mesh origin (the tool frame) and the inertia of the bounding box of
+  // plastic_coffee_cup_vhacd.obj at scale 0.045 (93.7 mm across, 125.1 mm along tool y), 1 kg.
+  const LinkDescription cup = cup::link();
+  EXPECT_DOUBLE_EQ(cup.mass, 1.0);
+  EXPECT_TRUE(cup.com_frame.isApprox(Eigen::Isometry3d::Identity()));
+  const double across2 = 0.0937 * 0.0937, along2 = 0.1251 * 0.1251;
+  EXPECT_NEAR(cup.principal_inertia.x(), (across2 + along2) / 12.0, 1e-15);
+  EXPECT_NEAR(cup.principal_inertia.y(), 2 * across2 / 12.0, 1e-15);
+  EXPECT_NEAR(cup.principal_inertia.z(), (across2 + along2) / 12.0, 1e-15);
 }
 
 TEST(CupTest, InCylinderPredicateOnConstructedPoints) {
@@ -158,7 +170,9 @@ TEST_F(DrinkingTaskTest, WaterAtTheMouthIsDrunkAndSuccessNeedsExactlyFortyEight)
 TEST_F(DrinkingTaskTest, WaterFarFromTheCupIsSpilledOnceAndWaterInTheCupIsNot) {
   DrinkingTask task(assets_);
   Eigen::VectorXd obs;
-  task.reset(9, obs);
+  // A seed whose water all stays at the cup through the reset's 50 settling steps (on seeds 2
+  // and 9 of 1-12 one particle leaves it there and lies on the floor).
+  task.reset(10, obs);
   // On the floor, far from cup and mouth.
   task.place_water(0, Eigen::Vector3d(0.5, -1.0, 0.006));
   task.place_water(1, Eigen::Vector3d(0.6, -1.0, 0.006));
