@@ -132,12 +132,13 @@ Shape shape(const std::string& name, Geometry geometry, const Eigen::Isometry3d&
   return Shape{name, geometry, origin, true};
 }
 
-/// Gives `link` a uniform solid of `mass` shaped like `solid` (placed at `origin`).
-void set_mass(Link& link, double mass, const Shape& solid) {
+/// Gives `link` `mass` as human_creation.py's createMultiBody does: every link's inertial frame
+/// is its link frame (linkInertialFramePositions all zero), so the centre of mass sits at the
+/// joint, not in the shape, and PyBullet takes the inertia of the box bounding `shape`.
+void set_mass(Link& link, double mass, const Shape& shape) {
   link.mass = mass;
-  link.com = solid.origin.translation();
-  const Eigen::Matrix3d r = solid.origin.linear();
-  link.inertia = r * solid_inertia(solid.geometry, mass) * r.transpose();
+  link.com = Eigen::Vector3d::Zero();
+  link.inertia = bounding_box_inertia(shape, mass);
 }
 
 class BodyBuilder {
@@ -261,9 +262,9 @@ class BodyBuilder {
     const Shape hips =
         shape("hips", d_.hips, frame(Eigen::Vector3d(0, 0, -d_.hips_capsule_z), kAlongX));
     body_part(link::kHips, hips, 0.14);
-    // Link 26 carries 13 % of the mass but no shape; its frame coincides with the hips frame at
-    // waist_z = 0, so it takes the hips capsule's mass distribution.
-    set_mass(body_.links[joint::kWaistY], 0.13 * d_.mass, hips);
+    // Link 26 carries 13 % of the mass but no shape: PyBullet puts that mass at its origin (the
+    // hips' origin at waist_z = 0) with no inertia of its own.
+    body_.links[joint::kWaistY].mass = 0.13 * d_.mass;
   }
 
   // side: +1 right (joints 28-34), -1 left (joints 35-41).

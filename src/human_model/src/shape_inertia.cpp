@@ -40,6 +40,14 @@ struct InertiaOf {
   }
 };
 
+struct LocalHalfExtents {
+  Eigen::Vector3d operator()(const Capsule& c) const {
+    return Eigen::Vector3d(c.radius, c.radius, c.radius + c.length / 2.0);
+  }
+  Eigen::Vector3d operator()(const Sphere& s) const { return Eigen::Vector3d::Constant(s.radius); }
+  Eigen::Vector3d operator()(const Ellipsoid& e) const { return e.semi_axes; }
+};
+
 }  // namespace
 
 double volume(const Geometry& geometry) {
@@ -48,6 +56,14 @@ double volume(const Geometry& geometry) {
 
 Eigen::Matrix3d solid_inertia(const Geometry& geometry, double mass) {
   return std::visit(InertiaOf{mass}, geometry);
+}
+
+Eigen::Matrix3d bounding_box_inertia(const Shape& shape, double mass) {
+  const Eigen::Vector3d half =
+      shape.origin.linear().cwiseAbs() * std::visit(LocalHalfExtents{}, shape.geometry);
+  const Eigen::Vector3d l2 = (2.0 * half).cwiseAbs2();
+  return (mass / 12.0 * Eigen::Vector3d(l2.y() + l2.z(), l2.x() + l2.z(), l2.x() + l2.y()))
+      .asDiagonal();
 }
 
 }  // namespace human_model

@@ -125,12 +125,26 @@ TEST(Body, TotalMassIsTheConfiguredMassSplitByTheReferenceFractions) {
   EXPECT_EQ(male.links[human_model::link::kStomach].mass, 0.0);
 }
 
-TEST(Body, InertiaOfEveryMassiveLinkIsPhysical) {
+TEST(Body, MassSitsAtEveryLinkOriginWithItsShapesBoundingBoxInertia) {
+  // human_creation.py: linkInertialFramePositions are all zero; PyBullet's inertia is the box
+  // bounding the link's shape, and nothing for link 26, which has mass but no shape.
+  const Body body = body_of(Sex::kMale);
+  for (int i = human_model::kBaseLink; i < human_model::kNumJoints; ++i) {
+    EXPECT_TRUE(body.link(i).com.isZero()) << body.link(i).name;
+  }
+  EXPECT_TRUE(body.links[human_model::joint::kWaistY].inertia.isZero());
+  const auto& upperarm = body.link(human_model::link::kRightUpperArm);
+  ASSERT_EQ(upperarm.shapes.size(), 1u);
+  EXPECT_TRUE(upperarm.inertia.isApprox(
+      human_model::bounding_box_inertia(upperarm.shapes.front(), upperarm.mass)));
+}
+
+TEST(Body, InertiaOfEveryMassiveLinkWithAShapeIsPhysical) {
   const Body body = body_of(Sex::kFemale);
   for (int i = human_model::kBaseLink; i < human_model::kNumJoints; ++i) {
     const auto& link = body.link(i);
     SCOPED_TRACE(link.name);
-    if (link.mass == 0.0) {
+    if (link.mass == 0.0 || link.shapes.empty()) {
       EXPECT_TRUE(link.inertia.isZero());
       continue;
     }

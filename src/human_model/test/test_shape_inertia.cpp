@@ -68,3 +68,30 @@ TEST(ShapeInertia, SphereAndEllipsoidMatchNumericalIntegration) {
     return a * a + b * b + c * c <= 1.0;
   });
 }
+
+TEST(ShapeInertia, BoundingBoxInertiaIsThatOfTheBoxAroundTheTurnedShape) {
+  // A capsule r 0.05, cylinder 0.2, turned from z to x (human_creation.py's torso capsules):
+  // Bullet's box is 0.3 x 0.1 x 0.1 m.
+  human_model::Shape capsule{"c", human_model::Capsule{0.05, 0.2}, Eigen::Isometry3d::Identity()};
+  capsule.origin.linear() =
+      Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  capsule.origin.translation() = Eigen::Vector3d(0.3, -0.2, 0.1);  // the offset does not count
+  const double m = 2.0;
+  const Eigen::Matrix3d along_x = human_model::bounding_box_inertia(capsule, m);
+  EXPECT_NEAR(along_x(0, 0), m / 12 * (0.01 + 0.01), 1e-12);
+  EXPECT_NEAR(along_x(1, 1), m / 12 * (0.09 + 0.01), 1e-12);
+  EXPECT_NEAR(along_x(2, 2), m / 12 * (0.09 + 0.01), 1e-12);
+  EXPECT_TRUE(along_x.isDiagonal());
+  // Turned 45 deg about z from there: the local box's corners reach 0.15 / sqrt2 + 0.05 / sqrt2
+  // along x and y.
+  capsule.origin.linear() =
+      Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+      capsule.origin.linear();
+  const double h = (0.15 + 0.05) / std::sqrt(2.0);
+  const Eigen::Matrix3d turned = human_model::bounding_box_inertia(capsule, m);
+  EXPECT_NEAR(turned(0, 0), m / 12 * (4 * h * h + 0.01), 1e-12);
+  EXPECT_NEAR(turned(2, 2), m / 12 * (8 * h * h), 1e-12);
+  const human_model::Shape sphere{"s", human_model::Sphere{0.04}, Eigen::Isometry3d::Identity()};
+  EXPECT_TRUE(human_model::bounding_box_inertia(sphere, 1.0)
+                  .isApprox(Eigen::Matrix3d::Identity() * (2 * 0.08 * 0.08 / 12)));
+}
