@@ -92,11 +92,7 @@ LinkDescription scooper() {
       {{-0.140, 0.0863}, {-0.1055, 0.0863}, {-0.1055, 0.1002}, {-0.140, 0.1002}}, kHandle));
   // PyBullet puts a mesh tool's centre of mass at the mesh origin and takes the inertia of the
   // shape's bounding box (btCompoundShape::calculateLocalInertia).
-  const Eigen::Vector3d size(0.190, 0.1003, 0.080);
-  link.principal_inertia = link.mass / 12.0 *
-                           Eigen::Vector3d(size.y() * size.y() + size.z() * size.z(),
-                                           size.x() * size.x() + size.z() * size.z(),
-                                           size.x() * size.x() + size.y() * size.y());
+  link.principal_inertia = box_inertia(link.mass, Eigen::Vector3d(0.190, 0.1003, 0.080));
   return link;
 }
 

@@ -56,10 +56,7 @@ LinkDescription link() {
   // 93.7 mm across (tool x and z) and 125.1 mm along the axis (tool y, from the mesh's bottom at
   // the origin up to the rim).
   cup.com_frame = Eigen::Isometry3d::Identity();
-  const double across = 0.0937, along = 0.1251;
-  cup.principal_inertia = cup.mass / 12.0 *
-                          Eigen::Vector3d(along * along + across * across, 2 * across * across,
-                                          across * across + along * along);  // tool x, y (axis), z
+  cup.principal_inertia = props::box_inertia(cup.mass, Eigen::Vector3d(0.0937, 0.1251, 0.0937));
   return cup;
 }
 

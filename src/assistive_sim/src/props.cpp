@@ -21,12 +21,6 @@ Eigen::Isometry3d at(const Eigen::Vector3d& p, const Eigen::Matrix3d& r) {
   return t;
 }
 
-/// Principal inertia of a solid box of `mass` and full extents `size`.
-Eigen::Vector3d box_inertia(double mass, const Eigen::Vector3d& size) {
-  const Eigen::Vector3d s2 = size.cwiseProduct(size);
-  return mass / 12.0 * Eigen::Vector3d(s2.y() + s2.z(), s2.x() + s2.z(), s2.x() + s2.y());
-}
-
 /// One wall panel `side` wide and `height` high (measured vertically), `thickness` thick, leaning
 /// outward by `lean` rad, turned by `azimuth` about z; the middle of its inner face lies
 /// `inner_distance` out from the z axis of `frame`, at half the height.
@@ -64,6 +58,11 @@ LinkDescription static_link(const std::string& name) {
 }
 
 }  // namespace
+
+Eigen::Vector3d box_inertia(double mass, const Eigen::Vector3d& size) {
+  const Eigen::Vector3d s2 = size.cwiseProduct(size);
+  return mass / 12.0 * Eigen::Vector3d(s2.y() + s2.z(), s2.x() + s2.z(), s2.x() + s2.y());
+}
 
 void add_polygon_walls(int sides, double apothem, double height, double thickness, double lean,
                        double first_azimuth, const Eigen::Isometry3d& frame,

@@ -8,6 +8,10 @@
 
 namespace assistive_sim::props {
 
+/// Principal inertia of a solid box of `mass` and full extents `size`: also what PyBullet gives
+/// a mesh tool, the box bounding its collision shape (btCompoundShape::calculateLocalInertia).
+Eigen::Vector3d box_inertia(double mass, const Eigen::Vector3d& size);
+
 /// Powered wheelchair in world coordinates (origin on the floor below the seat centre; the person
 /// faces -y): seat top at z 0.48, backrest behind (+y), armrests at x = +-0.27, wheels r 0.17
 /// inside |x| <= 0.3 so the robot mount at x = -0.35 stays clear, footrest at y = -0.45.
