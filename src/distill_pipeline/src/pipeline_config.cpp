@@ -47,6 +47,18 @@ bool in_ddpm_section(const std::string& name) {
   return name != "obs_dim" && name != "action_dim" && name != "seed";
 }
 
+constexpr long long kMaxThreads = 256;  // nn_core::set_num_threads's limit
+
+// The optional `threads` field of the bc and ddpm sections: 1 when absent.
+int training_threads(YamlFields& fields) {
+  return fields.has("threads") ? static_cast<int>(fields.integer("threads", 1, kMaxThreads)) : 1;
+}
+
+// Writes `threads` unless it is 1, the value of configs made before the field existed.
+void write_training_threads(YAML::Emitter& out, int threads) {
+  if (threads != 1) out << YAML::Key << "threads" << YAML::Value << threads;
+}
+
 const std::map<std::string, ppo::ActionMode>& action_mode_names() {
   static const std::map<std::string, ppo::ActionMode> names = {
       {"stochastic", ppo::ActionMode::kStochastic},
@@ -122,7 +134,7 @@ struct DdpmFieldWriter {
   }
 };
 
-ddpm_policy::Config read_ddpm(YamlFields fields, const std::string& file) {
+ddpm_policy::Config read_ddpm(YamlFields& fields, const std::string& file) {
   ddpm_policy::Config config;
   ddpm_policy::visit_config_fields(config, DdpmFieldReader{fields});
   fields.reject_unknown();
@@ -140,7 +152,7 @@ ddpm_policy::Config read_ddpm(YamlFields fields, const std::string& file) {
   return config;
 }
 
-ddpm_policy::MlpBcConfig read_bc(YamlFields fields, const std::string& file) {
+ddpm_policy::MlpBcConfig read_bc(YamlFields& fields, const std::string& file) {
   ddpm_policy::MlpBcConfig config;
   const std::vector<long long> hidden = fields.integers("hidden", 1, 1 << 16);
   config.hidden.assign(hidden.begin(), hidden.end());
@@ -231,8 +243,14 @@ PipelineConfig load_pipeline_config(const std::filesystem::path& path) {
   config.filter.fill_with_best_returns = filter.boolean("fill_with_best_returns");
   filter.reject_unknown();
 
-  if (top.has("bc")) config.bc = read_bc(top.section("bc"), file);
-  config.ddpm = read_ddpm(top.section("ddpm"), file);
+  if (top.has("bc")) {
+    YamlFields bc = top.section("bc");
+    config.bc_threads = training_threads(bc);
+    config.bc = read_bc(bc, file);
+  }
+  YamlFields ddpm = top.section("ddpm");
+  config.ddpm_threads = training_threads(ddpm);
+  config.ddpm = read_ddpm(ddpm, file);
 
   YamlFields eval = top.section("eval");
   config.eval.episodes = static_cast<int>(eval.integer("episodes", 1, kMaxInt));
@@ -285,10 +303,12 @@ std::string to_yaml(const PipelineConfig& config) {
         << config.bc->weight_decay;
     out << YAML::Key << "batch_size" << YAML::Value << config.bc->batch_size;
     out << YAML::Key << "epochs" << YAML::Value << config.bc->epochs;
+    write_training_threads(out, config.bc_threads);
     out << YAML::EndMap;
   }
   out << YAML::Key << "ddpm" << YAML::Value << YAML::BeginMap;
   ddpm_policy::visit_config_fields(config.ddpm, DdpmFieldWriter{out});
+  write_training_threads(out, config.ddpm_threads);
   out << YAML::EndMap;
   out << YAML::Key << "eval" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "episodes" << YAML::Value << config.eval.episodes;

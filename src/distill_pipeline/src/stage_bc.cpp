@@ -7,6 +7,7 @@
 #include "distill_pipeline/stages.hpp"
 #include "distill_pipeline/trajectory_dataset.hpp"
 #include "eval/atomic_file.hpp"
+#include "nn_core/threads.hpp"
 
 namespace distill_pipeline {
 
@@ -20,6 +21,7 @@ std::vector<std::string> run_bc_stage(const StageContext& context) {
   request.trajectories =
       learner_trajectories(read_trajectory_dataset(context.run.path(run_files::kSuccesses)));
   request.progress = &context.log;
+  const nn_core::ScopedNumThreads threads(context.config.bc_threads);
   const ddpm_policy::MlpBcTrainResult result = ddpm_policy::train_mlp_bc(request);
   std::filesystem::create_directories(context.run.path(run_files::kBcPolicy).parent_path());
   result.policy.save(context.run.path(run_files::kBcPolicy).string());

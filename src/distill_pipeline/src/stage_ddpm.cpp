@@ -3,6 +3,7 @@
 #include "ddpm_policy/training.hpp"
 #include "distill_pipeline/stages.hpp"
 #include "distill_pipeline/trajectory_dataset.hpp"
+#include "nn_core/threads.hpp"
 
 namespace distill_pipeline {
 
@@ -16,6 +17,7 @@ std::vector<std::string> run_ddpm_stage(const StageContext& context) {
   request.resume = true;
   request.stop_after_epoch = context.request.interrupt_ddpm_after_epoch;
   request.progress = &context.log;
+  const nn_core::ScopedNumThreads threads(context.config.ddpm_threads);
   const ddpm_policy::TrainResult result = ddpm_policy::train(request);
   if (result.state.epoch < context.config.ddpm.epochs) {
     throw Interrupted("ddpm: interrupted after epoch " + std::to_string(result.state.epoch));

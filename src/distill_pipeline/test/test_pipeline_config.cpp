@@ -8,6 +8,8 @@
 #include <regex>
 #include <sstream>
 
+#include <yaml-cpp/yaml.h>
+
 #include "distill_pipeline/pipeline_config.hpp"
 
 namespace {
@@ -151,6 +153,26 @@ TEST(PipelineConfig, TheBcSectionIsReadAndAConfigWithoutItKeepsItsCanonicalYaml)
   std::filesystem::remove(path);
 }
 
+TEST(PipelineConfig, TrainingThreadsAreReadAndAConfigWithoutThemKeepsItsCanonicalYaml) {
+  const distill_pipeline::PipelineConfig evening = distill_pipeline::load_pipeline_config(
+      distill_pipeline::preset_path(kConfigDir, "arm_manipulation", "evening"));
+  EXPECT_EQ(evening.bc_threads, 2);
+  EXPECT_EQ(evening.ddpm_threads, 2);
+  const YAML::Node written = YAML::Load(distill_pipeline::to_yaml(evening));
+  EXPECT_EQ(written["bc"]["threads"].as<int>(), 2);
+  EXPECT_EQ(written["ddpm"]["threads"].as<int>(), 2);
+
+  // Configs made before the field existed (the tiny presets still) train on one thread, and their
+  // canonical YAML, and so the hash that lets their run directories resume, has no such field.
+  const distill_pipeline::PipelineConfig tiny = distill_pipeline::load_pipeline_config(
+      distill_pipeline::preset_path(kConfigDir, "feeding", "tiny"));
+  EXPECT_EQ(tiny.bc_threads, 1);
+  EXPECT_EQ(tiny.ddpm_threads, 1);
+  const YAML::Node tiny_written = YAML::Load(distill_pipeline::to_yaml(tiny));
+  EXPECT_FALSE(tiny_written["bc"]["threads"].IsDefined());
+  EXPECT_FALSE(tiny_written["ddpm"]["threads"].IsDefined());
+}
+
 TEST(PipelineConfig, RejectsUnknownTasksAndPresets) {
   EXPECT_THAT([] { distill_pipeline::preset_path(kConfigDir, "cooking", "quick"); },
               fails_with("unknown task 'cooking' (expected one of: feeding, drinking"));
@@ -201,6 +223,12 @@ TEST(PipelineConfig, NamesTheFileAndFieldOfEveryBadValue) {
   path = edited_preset("  epochs: 2( +# smoke test\n\nddpm:)", "  epochs: 0$1");
   EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
               fails_with(name(path) + "bc.epochs must be in [1, 2147483647] (got 0)"));
+  path = edited_preset("  hidden: \\[32, 32\\]", "  hidden: [32, 32]\n  threads: 0");
+  EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
+              fails_with(name(path) + "bc.threads must be in [1, 256] (got 0)"));
+  path = edited_preset("  n_emb: 32", "  n_emb: 32\n  threads: many");
+  EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
+              fails_with(name(path) + "ddpm.threads must be an integer (got 'many')"));
   path = edited_preset("task: feeding", "task: cooking");
   EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
               fails_with(name(path) + "task must be one of"));

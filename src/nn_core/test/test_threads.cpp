@@ -37,3 +37,15 @@ TEST(Threads, CountDefaultsToOneAndRejectsNonsense) {
   EXPECT_THROW(nn_core::set_num_threads(0), std::invalid_argument);
   EXPECT_EQ(nn_core::num_threads(), 1);
 }
+
+TEST(Threads, ScopedCountPutsBackTheCountItFound) {
+  nn_core::set_num_threads(3);
+  {
+    const nn_core::ScopedNumThreads scoped(2);
+    EXPECT_EQ(nn_core::num_threads(), 2);
+  }
+  EXPECT_EQ(nn_core::num_threads(), 3);
+  nn_core::set_num_threads(1);
+  EXPECT_THROW(nn_core::ScopedNumThreads(0), std::invalid_argument);
+  EXPECT_EQ(nn_core::num_threads(), 1);
+}

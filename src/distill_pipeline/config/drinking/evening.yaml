@@ -56,6 +56,7 @@ bc:                      # MLP behaviour-cloning baseline (ddpm_policy/mlp_bc.hp
   weight_decay: 0.0           # robomimic BC
   batch_size: 100             # robomimic BC
   epochs: 100                 # CPU budget: about 60k steps on 1000 successes of ~60 steps
+  threads: 2                  # training threads (nn_core::set_num_threads); absent: 1
 
 ddpm:                    # ddpm_policy::Config (src/ddpm_policy/include/ddpm_policy/config.hpp)
   obs_steps: 2                # To (Diffusion Policy low-dim configs)
@@ -88,6 +89,7 @@ ddpm:                    # ddpm_policy::Config (src/ddpm_policy/include/ddpm_pol
   ema_update_after_step: 0    # Diffusion Policy EMAModel
   log_every_steps: 100        # loss log and progress line period
   checkpoint_every_epochs: 2  # resume granularity
+  threads: 2                  # training threads (nn_core::set_num_threads); absent: 1
 
 eval:                    # paired evaluation: every policy on the same seeds
   episodes: 200               # per policy (the issue: at least 200)

@@ -55,6 +55,7 @@ bc:                      # MLP behaviour-cloning baseline (ddpm_policy/mlp_bc.hp
   weight_decay: 0.0           # robomimic BC
   batch_size: 100             # robomimic BC
   epochs: 300                 # about robomimic's 200k steps (2000 epochs of 100) on 1000 successes
+  threads: 2                  # training threads (nn_core::set_num_threads); absent: 1
 
 ddpm:                    # ddpm_policy::Config (src/ddpm_policy/include/ddpm_policy/config.hpp)
   obs_steps: 2                # To (Diffusion Policy low-dim configs)
@@ -87,6 +88,7 @@ ddpm:                    # ddpm_policy::Config (src/ddpm_policy/include/ddpm_pol
   ema_update_after_step: 0    # Diffusion Policy EMAModel
   log_every_steps: 100        # loss log and progress line period
   checkpoint_every_epochs: 10 # resume granularity
+  threads: 2                  # training threads (nn_core::set_num_threads); absent: 1
 
 eval:                    # paired evaluation: every policy on the same seeds
   episodes: 200               # per policy (the issue: at least 200)

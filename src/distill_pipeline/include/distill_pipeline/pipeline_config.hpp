@@ -61,6 +61,12 @@ struct PipelineConfig {
   // the data; bc.seed = seed + 2.
   std::optional<ddpm_policy::MlpBcConfig> bc;
   ddpm_policy::Config ddpm;  // obs_dim and action_dim come from the data; ddpm.seed = seed + 1
+  // Threads of the bc and ddpm training (`threads` in their sections; nn_core::set_num_threads).
+  // Part of the config because the last bits of a result depend on the count. 1 when absent, as
+  // in runs made before it existed, and then not written, so their config hashes stay as they
+  // were.
+  int bc_threads = 1;
+  int ddpm_threads = 1;
   EvalConfig eval;
 };
 

@@ -10,6 +10,19 @@ namespace nn_core {
 void set_num_threads(int threads);
 int num_threads();
 
+/// Sets the thread count for its lifetime and then puts back the count it found (a training
+/// stage that must not change the rest of the process).
+class ScopedNumThreads {
+ public:
+  explicit ScopedNumThreads(int threads) : previous_(num_threads()) { set_num_threads(threads); }
+  ~ScopedNumThreads() { set_num_threads(previous_); }
+  ScopedNumThreads(const ScopedNumThreads&) = delete;
+  ScopedNumThreads& operator=(const ScopedNumThreads&) = delete;
+
+ private:
+  int previous_;
+};
+
 /// Products smaller than this stay on one thread: starting threads costs more than they save.
 constexpr long long kParallelMinMacs = 8ll << 20;
 
