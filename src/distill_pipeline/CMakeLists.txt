@@ -83,6 +83,7 @@ if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_executable(test_distill_pipeline
+    test/test_bc_stage_resume.cpp
     test/test_cli.cpp
     test/test_ddpm_stage_resume.cpp
     test/test_pipeline_config.cpp

@@ -5,28 +5,16 @@
 
 #include "ddpm_policy/config_fields.hpp"
 #include "ddpm_policy/diffusion_planner.hpp"
+#include "prefixed_entries.hpp"
 
 namespace ddpm_policy {
 namespace {
 
+using detail::put_prefixed;
+using detail::read_counter;
+using detail::take_prefixed;
+
 constexpr const char* kFormat = "ddpm_policy.checkpoint.v2";  // v2: EMA step, generators
-
-template <class Map>
-void put_prefixed(const std::string& prefix, const Map& from, Map& into) {
-  for (const auto& entry : from) into[prefix + entry.first] = entry.second;
-}
-
-/// The entries of `from` whose names start with `prefix`, with the prefix removed.
-template <class Map>
-Map take_prefixed(const std::string& prefix, const Map& from) {
-  Map taken;
-  for (const auto& entry : from) {
-    if (entry.first.compare(0, prefix.size(), prefix) == 0) {
-      taken[entry.first.substr(prefix.size())] = entry.second;
-    }
-  }
-  return taken;
-}
 
 std::shared_ptr<DiffusionTransformer> read_model(const nn_core::StateDict& tensors,
                                                  const std::string& prefix, const Config& config,
@@ -39,21 +27,6 @@ std::shared_ptr<DiffusionTransformer> read_model(const nn_core::StateDict& tenso
     throw std::invalid_argument(path + ": " + prefix + "* weights: " + error.what());
   }
   return model;
-}
-
-template <class Integer>
-Integer read_counter(const nn_core::Metadata& metadata, const std::string& key,
-                     const std::string& path) {
-  const auto found = metadata.find(key);
-  if (found == metadata.end()) throw std::invalid_argument(path + ": missing metadata " + key);
-  try {
-    std::size_t used = 0;
-    const long long value = std::stoll(found->second, &used);
-    if (used == found->second.size() && value >= 0) return static_cast<Integer>(value);
-  } catch (const std::exception&) {
-  }
-  throw std::invalid_argument(path + ": metadata " + key +
-                              " must be a non-negative integer (got '" + found->second + "')");
 }
 
 }  // namespace
@@ -92,8 +65,8 @@ TrainingState load_checkpoint(const std::string& path) {
   const nn_core::Checkpoint file = load_safetensors_of_format(path, kFormat);
   TrainingState state;
   state.config = config_from_metadata(file.metadata, path);
-  state.normalizer = read_normalizer_tensors(file.tensors, state.config.obs_dim,
-                                             state.config.action_dim, path);
+  state.normalizer =
+      read_normalizer_tensors(file.tensors, state.config.obs_dim, state.config.action_dim, path);
   state.model = read_model(file.tensors, "model.", state.config, path);
   try {
     state.model->load_extra_state(take_prefixed("model.", file.metadata));
@@ -114,8 +87,8 @@ TrainingState load_checkpoint(const std::string& path) {
   return state;
 }
 
-std::unique_ptr<RecedingHorizonExecutor> load_policy(const std::string& path,
-                                                     const std::optional<SamplerSettings>& sampler) {
+std::unique_ptr<RecedingHorizonExecutor> load_policy(
+    const std::string& path, const std::optional<SamplerSettings>& sampler) {
   TrainingState state = load_checkpoint(path);
   Config& config = state.config;
   if (sampler) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <ostream>
 #include <sstream>
@@ -14,14 +15,21 @@
 #include "nn_core/autograd.hpp"
 #include "nn_core/loss.hpp"
 #include "nn_core/safetensors.hpp"
+#include "prefixed_entries.hpp"
 #include "require_field.hpp"
 
 namespace ddpm_policy {
 namespace {
 
+using detail::put_prefixed;
+using detail::read_counter;
 using detail::require_field;
+using detail::take_prefixed;
 
 constexpr const char* kFormat = "ddpm_policy.mlp_bc.v1";
+// A training state: the policy's entries, "optimizer.*" (Adam's moments and step counts),
+// "train.epoch" (epochs completed) and the tensor "train.epoch_losses".
+constexpr const char* kCheckpointFormat = "ddpm_policy.mlp_bc_checkpoint.v1";
 
 std::string hidden_text(const std::vector<int>& hidden) {
   std::string text;
@@ -133,6 +141,84 @@ MlpBcConfig config_for_data(MlpBcConfig config, const std::vector<Trajectory>& t
   return config;
 }
 
+// The entries of a policy file: weights, normalisers and config, tagged `format`.
+nn_core::Checkpoint policy_entries(const MlpBcConfig& config, const PolicyNormalizer& normalizer,
+                                   const nn_core::Sequential& network, const char* format) {
+  nn_core::Checkpoint file;
+  put_prefixed("model.", network.state_dict(), file.tensors);
+  put_normalizer_tensors(normalizer, file.tensors);
+  file.metadata = config_metadata(config);
+  file.metadata["format"] = format;
+  return file;
+}
+
+void load_weights(nn_core::Sequential& network, const nn_core::StateDict& tensors,
+                  const std::string& path) {
+  try {
+    network.load_state_dict(take_prefixed("model.", tensors));
+  } catch (const std::invalid_argument& error) {
+    throw std::invalid_argument(path + ": model.* weights: " + error.what());
+  }
+}
+
+void save_training_checkpoint(const std::string& path, const MlpBcConfig& config,
+                              const PolicyNormalizer& normalizer,
+                              const nn_core::Sequential& network, const nn_core::Adam& optimizer,
+                              const std::vector<float>& epoch_losses) {
+  nn_core::Checkpoint file = policy_entries(config, normalizer, network, kCheckpointFormat);
+  const nn_core::Checkpoint adam = optimizer.state_dict();
+  put_prefixed("optimizer.", adam.tensors, file.tensors);
+  put_prefixed("optimizer.", adam.metadata, file.metadata);
+  file.metadata["train.epoch"] = std::to_string(epoch_losses.size());
+  file.tensors["train.epoch_losses"] = nn_core::Tensor::from_vector(
+      nn_core::Shape({static_cast<int64_t>(epoch_losses.size())}), epoch_losses);
+  nn_core::save_safetensors(path, file);
+}
+
+// Restores the training state of the checkpoint at `path` into `network` and `optimizer` and
+// returns the losses of the epochs it had completed. Throws std::invalid_argument starting with
+// `path` if it belongs to another training (another config, or normalisers fitted on other data)
+// or is malformed.
+std::vector<float> resume_training(const std::string& path, const MlpBcConfig& config,
+                                   const PolicyNormalizer& normalizer, nn_core::Sequential& network,
+                                   nn_core::Adam& optimizer) {
+  const nn_core::Checkpoint file = load_safetensors_of_format(path, kCheckpointFormat);
+  const std::string start_again = ": it belongs to another training; delete it to start again";
+  for (const auto& [key, ours] : config_metadata(config)) {
+    const auto theirs = file.metadata.find(key);
+    if (theirs == file.metadata.end() || theirs->second != ours) {
+      throw std::invalid_argument(
+          path + ": metadata " + key + " is '" +
+          (theirs == file.metadata.end() ? std::string("missing") : theirs->second) +
+          "', this training's is '" + ours + "'" + start_again);
+    }
+  }
+  nn_core::StateDict fitted;
+  put_normalizer_tensors(normalizer, fitted);
+  for (const auto& [name, tensor] : fitted) {
+    const auto stored = file.tensors.find(name);
+    if (stored == file.tensors.end() || stored->second.to_vector() != tensor.to_vector()) {
+      throw std::invalid_argument(path + ": " + name + " differs from the data's" + start_again);
+    }
+  }
+  load_weights(network, file.tensors, path);
+  try {
+    optimizer.load_state_dict(
+        {take_prefixed("optimizer.", file.tensors), take_prefixed("optimizer.", file.metadata)});
+  } catch (const std::invalid_argument& error) {
+    throw std::invalid_argument(path + ": optimizer.* state: " + error.what());
+  }
+  const int epochs = read_counter<int>(file.metadata, "train.epoch", path);
+  const auto losses = file.tensors.find("train.epoch_losses");
+  if (epochs < 1 || epochs > config.epochs || losses == file.tensors.end() ||
+      losses->second.numel() != epochs) {
+    throw std::invalid_argument(
+        path + ": train.epoch must be in [1, " + std::to_string(config.epochs) +
+        "] with that many train.epoch_losses (got " + std::to_string(epochs) + ")");
+  }
+  return losses->second.to_vector();
+}
+
 }  // namespace
 
 void MlpBcConfig::validate(const std::string& where) const {
@@ -191,12 +277,7 @@ Eigen::VectorXf MlpBcPolicy::act(const Eigen::VectorXf& observation) const {
 }
 
 void MlpBcPolicy::save(const std::string& path) const {
-  nn_core::Checkpoint file;
-  for (const auto& [name, tensor] : network_->state_dict()) file.tensors["model." + name] = tensor;
-  put_normalizer_tensors(normalizer_, file.tensors);
-  file.metadata = config_metadata(config_);
-  file.metadata["format"] = kFormat;
-  nn_core::save_safetensors(path, file);
+  nn_core::save_safetensors(path, policy_entries(config_, normalizer_, *network_, kFormat));
 }
 
 MlpBcPolicy MlpBcPolicy::load(const std::string& path) {
@@ -206,15 +287,7 @@ MlpBcPolicy MlpBcPolicy::load(const std::string& path) {
       read_normalizer_tensors(file.tensors, config.obs_dim, config.action_dim, path);
   nn_core::Generator unused_init(0);
   std::shared_ptr<nn_core::Sequential> network = make_mlp_bc_network(config, unused_init);
-  nn_core::StateDict weights;
-  for (const auto& [name, tensor] : file.tensors) {
-    if (name.compare(0, 6, "model.") == 0) weights[name.substr(6)] = tensor;
-  }
-  try {
-    network->load_state_dict(weights);
-  } catch (const std::invalid_argument& error) {
-    throw std::invalid_argument(path + ": model.* weights: " + error.what());
-  }
+  load_weights(*network, file.tensors, path);
   return MlpBcPolicy(config, std::move(normalizer), std::move(network));
 }
 
@@ -233,12 +306,24 @@ MlpBcTrainResult train_mlp_bc(const MlpBcTrainRequest& request) {
   adam.weight_decay = config.weight_decay;
   nn_core::Adam optimizer(network->parameters(), adam);
 
+  const std::string& checkpoint = request.checkpoint_path;
+  std::vector<float> epoch_losses;
+  if (!checkpoint.empty() && std::filesystem::exists(checkpoint)) {
+    epoch_losses = resume_training(checkpoint, config, normalizer, *network, optimizer);
+    if (request.progress != nullptr) {
+      *request.progress << "bc: resuming from " << checkpoint << " after epoch "
+                        << epoch_losses.size() << std::endl;
+    }
+  }
+  const int first_epoch = static_cast<int>(epoch_losses.size());
+  const int last_epoch = request.stop_after_epoch > 0
+                             ? std::min(config.epochs, request.stop_after_epoch)
+                             : config.epochs;
   const int samples = static_cast<int>(obs.rows());
   const int batches = (samples + config.batch_size - 1) / config.batch_size;
-  std::vector<float> epoch_losses;
   const auto start = std::chrono::steady_clock::now();
   network->train();
-  for (int epoch = 0; epoch < config.epochs; ++epoch) {
+  for (int epoch = first_epoch; epoch < last_epoch; ++epoch) {
     Rng rng = epoch_generator(config.seed, epoch);
     const std::vector<int> order = shuffled_indices(samples, rng);
     double loss_sum = 0.0;
@@ -260,16 +345,21 @@ MlpBcTrainResult train_mlp_bc(const MlpBcTrainRequest& request) {
                                std::to_string(epoch + 1));
     }
     epoch_losses.push_back(epoch_loss);
+    if (!checkpoint.empty()) {
+      save_training_checkpoint(checkpoint, config, normalizer, *network, optimizer, epoch_losses);
+    }
     if (request.progress != nullptr) {
       const double elapsed =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       *request.progress << "bc epoch " << epoch + 1 << "/" << config.epochs << " loss "
                         << epoch_loss << " " << std::fixed << std::setprecision(1) << elapsed
-                        << " s ETA " << elapsed / (epoch + 1) * (config.epochs - epoch - 1) << " s"
+                        << " s ETA "
+                        << elapsed / (epoch + 1 - first_epoch) * (config.epochs - epoch - 1) << " s"
                         << std::defaultfloat << std::setprecision(6) << std::endl;
     }
   }
-  return {MlpBcPolicy(config, std::move(normalizer), std::move(network)), std::move(epoch_losses)};
+  return {MlpBcPolicy(config, std::move(normalizer), std::move(network)), std::move(epoch_losses),
+          first_epoch};
 }
 
 }  // namespace ddpm_policy

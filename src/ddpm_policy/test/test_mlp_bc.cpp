@@ -98,6 +98,62 @@ TEST(MlpBc, SaveAndLoadActIdentically) {
   }
 }
 
+TEST(MlpBc, TrainingResumedFromItsCheckpointEndsWithTheSameWeights) {
+  MlpBcTrainRequest request = small_request();
+  request.config.epochs = 5;
+  const MlpBcTrainResult uninterrupted = train_mlp_bc(request);
+  const std::filesystem::path checkpoint =
+      std::filesystem::temp_directory_path() / "ddpm_policy_test_mlp_bc_resume.safetensors";
+  std::filesystem::remove(checkpoint);
+  request.checkpoint_path = checkpoint.string();
+  request.stop_after_epoch = 2;
+  const MlpBcTrainResult stopped = train_mlp_bc(request);
+  EXPECT_EQ(stopped.epoch_losses.size(), 2u);
+  ASSERT_TRUE(std::filesystem::exists(checkpoint));
+
+  request.stop_after_epoch = 0;
+  const MlpBcTrainResult resumed = train_mlp_bc(request);
+  EXPECT_EQ(resumed.first_epoch, 2);
+  EXPECT_EQ(resumed.epoch_losses, uninterrupted.epoch_losses);
+  for (const Trajectory& t : expert_trajectories(1, 5, 3)) {
+    for (int k = 0; k < 5; ++k) {
+      const Eigen::VectorXf obs = t.observations.row(k).transpose();
+      EXPECT_EQ(resumed.policy.act(obs), uninterrupted.policy.act(obs));
+    }
+  }
+  std::filesystem::remove(checkpoint);
+}
+
+TEST(MlpBc, ACheckpointOfAnotherTrainingIsRejectedByName) {
+  MlpBcTrainRequest request = small_request();
+  request.config.epochs = 3;
+  const std::filesystem::path checkpoint =
+      std::filesystem::temp_directory_path() / "ddpm_policy_test_mlp_bc_other.safetensors";
+  std::filesystem::remove(checkpoint);
+  request.checkpoint_path = checkpoint.string();
+  request.stop_after_epoch = 1;
+  train_mlp_bc(request);
+
+  MlpBcTrainRequest other_config = request;
+  other_config.config.learning_rate = 1e-3f;
+  EXPECT_THAT([&] { train_mlp_bc(other_config); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr(
+                  checkpoint.string() + ": metadata config.learning_rate is '0.00300000003'"
+                                        ", this training's is '0.00100000005'")));
+  MlpBcTrainRequest other_data = request;
+  other_data.trajectories = expert_trajectories(20, 25, 2);
+  EXPECT_THAT([&] { train_mlp_bc(other_data); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr(
+                  "normalizer.action.offset differs from the data's: it belongs to another training; "
+                  "delete it to start again")));
+  nn_core::Checkpoint file = nn_core::load_safetensors(checkpoint.string());
+  file.metadata["train.epoch"] = "7";
+  nn_core::save_safetensors(checkpoint.string(), file);
+  EXPECT_THAT([&] { train_mlp_bc(request); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("train.epoch must be in [1, 3]")));
+  std::filesystem::remove(checkpoint);
+}
+
 TEST(MlpBc, RejectsBadConfigAndData) {
   MlpBcTrainRequest request = small_request();
   request.config.hidden = {};
@@ -157,9 +213,9 @@ TEST(MlpBc, LoadNamesTheFileAndWhatIsWrong) {
   nn_core::Checkpoint missing_normalizer = file;
   missing_normalizer.tensors.erase("normalizer.action.offset");
   nn_core::save_safetensors(path, missing_normalizer);
-  EXPECT_THAT([&] { MlpBcPolicy::load(path); },
-              ThrowsMessage<std::invalid_argument>(
-                  HasSubstr("missing tensor normalizer.action.offset")));
+  EXPECT_THAT(
+      [&] { MlpBcPolicy::load(path); },
+      ThrowsMessage<std::invalid_argument>(HasSubstr("missing tensor normalizer.action.offset")));
 }
 
 }  // namespace

@@ -1,11 +1,12 @@
 #include "distill_pipeline/pipeline.hpp"
 
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <chrono>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
-#include <yaml-cpp/yaml.h>
 
 #include "distill_pipeline/stages.hpp"
 
@@ -32,7 +33,7 @@ const std::vector<Stage>& stages() {
       {"ppo", run_ppo_stage, {kPpoCheckpoint}, {"task", "seed", "env", "ppo"}, {}, {}},
       {"collect", run_collect_stage, {}, {"collect"}, {}, {"ppo"}},
       {"filter", run_filter_stage, {}, {"filter"}, {}, {"ppo", "collect"}},
-      {"bc", run_bc_stage, {}, {"bc"}, {}, {"filter"}},
+      {"bc", run_bc_stage, {kBcCheckpoint}, {"bc"}, {}, {"filter"}},
       {"ddpm",
        run_ddpm_stage,
        {kDdpmCheckpoint, kDdpmLoss},

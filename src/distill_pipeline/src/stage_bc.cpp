@@ -1,6 +1,7 @@
 // Stage bc: the MLP behaviour-cloning baseline on the same D_succ as the diffusion policy. A
-// config without a bc section skips it. A few minutes long, it has no checkpoint of its own: an
-// interrupted bc stage starts again, and being a pure function of its seed and data, ends the same.
+// config without a bc section skips it. It checkpoints after every epoch
+// (bc/checkpoint.safetensors, removed once the policy is written) and an interrupted bc stage
+// continues from there.
 #include <sstream>
 
 #include "ddpm_policy/mlp_bc.hpp"
@@ -21,9 +22,15 @@ std::vector<std::string> run_bc_stage(const StageContext& context) {
   request.trajectories =
       learner_trajectories(read_trajectory_dataset(context.run.path(run_files::kSuccesses)));
   request.progress = &context.log;
+  const std::filesystem::path checkpoint = context.run.path(run_files::kBcCheckpoint);
+  std::filesystem::create_directories(checkpoint.parent_path());
+  request.checkpoint_path = checkpoint.string();
+  request.stop_after_epoch = context.request.interrupt_bc_after_epoch;
   const nn_core::ScopedNumThreads threads(context.config.bc_threads);
   const ddpm_policy::MlpBcTrainResult result = ddpm_policy::train_mlp_bc(request);
-  std::filesystem::create_directories(context.run.path(run_files::kBcPolicy).parent_path());
+  if (static_cast<int>(result.epoch_losses.size()) < context.config.bc->epochs) {
+    throw Interrupted("bc: interrupted after epoch " + std::to_string(result.epoch_losses.size()));
+  }
   result.policy.save(context.run.path(run_files::kBcPolicy).string());
   std::ostringstream loss;
   loss << "epoch,loss\n";
@@ -31,6 +38,7 @@ std::vector<std::string> run_bc_stage(const StageContext& context) {
     loss << e + 1 << ',' << result.epoch_losses[e] << '\n';
   }
   eval::write_file_atomically(context.run.path(run_files::kBcLoss), loss.str());
+  std::filesystem::remove(checkpoint);
   return {run_files::kBcPolicy, run_files::kBcLoss};
 }
 

@@ -16,19 +16,11 @@ namespace {
 
 namespace files = distill_pipeline::run_files;
 using distill_pipeline::testing::read_file;
-using distill_pipeline::testing::scratch_dir;
 using distill_pipeline::testing::tiny_request;
 
 TEST(DdpmStageResume, AnInterruptedDdpmStageEndsWithTheUninterruptedCheckpointAndReport) {
-  const auto upstream = scratch_dir("ddpm_resume_upstream");
-  distill_pipeline::RunRequest prepare = tiny_request(upstream);
-  prepare.stop_after_stage = "filter";
-  distill_pipeline::run_pipeline(prepare);
-  const auto reference = scratch_dir("ddpm_resume_reference");
-  const auto resumed = scratch_dir("ddpm_resume_resumed");
-  std::filesystem::copy(upstream, reference, std::filesystem::copy_options::recursive);
-  std::filesystem::copy(upstream, resumed, std::filesystem::copy_options::recursive);
-  std::filesystem::remove_all(upstream);
+  const auto [reference, resumed] =
+      distill_pipeline::testing::twin_runs_finished_up_to("filter", "ddpm_resume");
 
   distill_pipeline::run_pipeline(tiny_request(reference));
 

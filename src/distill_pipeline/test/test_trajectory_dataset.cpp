@@ -10,11 +10,17 @@
 
 namespace {
 
-std::filesystem::path scratch(const std::string& name) {
-  const auto dir =
+// This process's scratch directory, removed with everything in it when the tests end.
+struct ScratchDirectory {
+  std::filesystem::path path =
       std::filesystem::temp_directory_path() / ("dp_dataset_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir / name;
+  ~ScratchDirectory() { std::filesystem::remove_all(path); }
+};
+
+std::filesystem::path scratch(const std::string& name) {
+  static const ScratchDirectory directory;
+  std::filesystem::create_directories(directory.path);
+  return directory.path / name;
 }
 
 ppo::Trajectory trajectory(std::uint64_t seed, std::size_t length, bool success) {

@@ -1,6 +1,6 @@
 #pragma once
 // What the pipeline tests share: a request for the tiny Feeding preset, a scratch run directory
-// per process, and a whole file's bytes.
+// per process, two copies of one run finished up to a stage, and a whole file's bytes.
 #include <unistd.h>
 
 #include <filesystem>
@@ -36,6 +36,26 @@ inline RunRequest tiny_request(const std::filesystem::path& out) {
       preset_path(DISTILL_PIPELINE_SOURCE_CONFIG_DIR, "feeding", "tiny"));
   request.out = out;
   return request;
+}
+
+/// Two scratch run directories ("<name>_reference", "<name>_resumed") holding copies of one tiny
+/// run finished up to `stage`, for comparing a run resumed after an interruption with one never
+/// interrupted.
+struct TwinRuns {
+  std::filesystem::path reference;
+  std::filesystem::path resumed;
+};
+
+inline TwinRuns twin_runs_finished_up_to(const std::string& stage, const std::string& name) {
+  const auto upstream = scratch_dir(name + "_upstream");
+  RunRequest prepare = tiny_request(upstream);
+  prepare.stop_after_stage = stage;
+  run_pipeline(prepare);
+  TwinRuns twins{scratch_dir(name + "_reference"), scratch_dir(name + "_resumed")};
+  std::filesystem::copy(upstream, twins.reference, std::filesystem::copy_options::recursive);
+  std::filesystem::copy(upstream, twins.resumed, std::filesystem::copy_options::recursive);
+  std::filesystem::remove_all(upstream);
+  return twins;
 }
 
 }  // namespace distill_pipeline::testing

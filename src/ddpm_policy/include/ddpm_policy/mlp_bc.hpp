@@ -18,8 +18,8 @@
 namespace ddpm_policy {
 
 struct MlpBcConfig {
-  int obs_dim = 0;     ///< from the data
-  int action_dim = 0;  ///< from the data
+  int obs_dim = 0;                         ///< from the data
+  int action_dim = 0;                      ///< from the data
   std::vector<int> hidden = {1024, 1024};  ///< robomimic BC actor_layer_dims
   float learning_rate = 1e-4f;             ///< Adam (robomimic BC)
   float weight_decay = 0.0f;               ///< Adam L2 (robomimic BC)
@@ -68,17 +68,26 @@ struct MlpBcTrainRequest {
   MlpBcConfig config;  ///< obs_dim and action_dim must match the data, or be 0 to take them
   std::vector<Trajectory> trajectories;  ///< raw (unnormalised) episodes
   std::ostream* progress = nullptr;      ///< one line per epoch; null is silent
+  /// Written (atomically) after every epoch, and continued from when it exists: a training
+  /// resumed there ends with the same weights as one never interrupted. Empty keeps everything
+  /// in memory.
+  std::string checkpoint_path;
+  int stop_after_epoch = 0;  ///< > 0: return once this many epochs are completed in all
 };
 
 struct MlpBcTrainResult {
   MlpBcPolicy policy;
-  std::vector<float> epoch_losses;  ///< mean MSE of each epoch, in normalised action units
+  /// Mean MSE of each completed epoch (those before a resume included), in normalised action
+  /// units; fewer than config.epochs only after stop_after_epoch.
+  std::vector<float> epoch_losses;
+  int first_epoch = 0;  ///< epochs completed before this call (> 0 after a resume)
 };
 
 /// Fits the normalisers on the data, then runs `epochs` passes of shuffled minibatches. A pure
-/// function of the request: the same config, seed and data give the same weights. Throws
-/// std::invalid_argument for bad input, std::runtime_error naming the epoch for a non-finite
-/// loss.
+/// function of the request: the same config, seed and data give the same weights, interrupted
+/// and resumed or not. Throws std::invalid_argument for bad input or a checkpoint of another
+/// training (naming the file and the entry that differs), std::runtime_error naming the epoch for
+/// a non-finite loss.
 MlpBcTrainResult train_mlp_bc(const MlpBcTrainRequest& request);
 
 }  // namespace ddpm_policy

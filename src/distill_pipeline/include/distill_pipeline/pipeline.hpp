@@ -31,6 +31,7 @@ struct RunRequest {
   // Test hooks that simulate a kill right after a checkpoint (-1: off); run_pipeline then
   // throws Interrupted.
   std::int64_t interrupt_ppo_after_update = -1;
+  int interrupt_bc_after_epoch = -1;
   int interrupt_ddpm_after_epoch = -1;
 };
 

@@ -22,7 +22,7 @@ struct EnvConfig {
 
 /// Stage collect: stochastic roll-outs of the trained PPO policy.
 struct CollectConfig {
-  int target_successes = 1000;          // stop after this many successes (the paper: 1000)
+  int target_successes = 1000;  // stop after this many successes (the paper: 1000)
   // PPO's actions in the roll-outs: sampled (the paper's trajectories of the PPO policy) or its
   // mean action (an ablation: demonstrations without the exploration noise).
   ppo::ActionMode mode = ppo::ActionMode::kStochastic;
