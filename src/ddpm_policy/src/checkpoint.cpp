@@ -91,13 +91,16 @@ std::unique_ptr<RecedingHorizonExecutor> load_policy(
     const std::string& path, const std::optional<SamplerSettings>& sampler) {
   TrainingState state = load_checkpoint(path);
   Config& config = state.config;
+  float noise_scale = 1.0f;
   if (sampler) {
     config.sampler = sampler->sampler;
     config.inference_steps = sampler->inference_steps;
     config.validate(path + ": sampler settings");
+    noise_scale = sampler->noise_scale;
   }
   auto planner = std::make_shared<DiffusionPlanner>(
-      config, state.normalizer, std::make_shared<TransformerNoisePredictor>(state.ema_model));
+      config, state.normalizer, std::make_shared<TransformerNoisePredictor>(state.ema_model),
+      noise_scale);
   return std::make_unique<RecedingHorizonExecutor>(
       planner, ExecutionHorizon{config.obs_steps, config.horizon, config.action_steps});
 }

@@ -1,18 +1,23 @@
 #include "ddpm_policy/diffusion_planner.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
 namespace ddpm_policy {
 
 DiffusionPlanner::DiffusionPlanner(const Config& config, PolicyNormalizer normalizer,
-                                   std::shared_ptr<NoisePredictor> predictor)
+                                   std::shared_ptr<NoisePredictor> predictor, float noise_scale)
     : config_(config),
       normalizer_(std::move(normalizer)),
       predictor_(std::move(predictor)),
       schedule_(NoiseSchedule::from_config(config)) {
   config_.validate("DiffusionPlanner");
   if (!predictor_) throw std::invalid_argument("DiffusionPlanner: predictor is null");
+  if (!(noise_scale >= 0.0f) || !std::isfinite(noise_scale)) {
+    throw std::invalid_argument("DiffusionPlanner: noise_scale must be finite and >= 0 (got " +
+                                std::to_string(noise_scale) + ")");
+  }
   if (normalizer_.obs.dim() != config_.obs_dim || normalizer_.action.dim() != config_.action_dim) {
     throw std::invalid_argument(
         "DiffusionPlanner: normalisers have " + std::to_string(normalizer_.obs.dim()) +
@@ -26,6 +31,7 @@ DiffusionPlanner::DiffusionPlanner(const Config& config, PolicyNormalizer normal
   request_.kind = config_.sampler;
   request_.inference_steps = config_.inference_steps;
   request_.clip_sample = config_.clip_sample;
+  request_.noise_scale = noise_scale;
 }
 
 RowMatrix DiffusionPlanner::plan(const RowMatrix& obs_history, Rng& rng) {

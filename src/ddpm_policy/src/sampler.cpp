@@ -38,7 +38,7 @@ RowMatrix predict_original(const NoiseSchedule& schedule, const RowMatrix& eps_h
 }
 
 RowMatrix ddpm_step(const NoiseSchedule& schedule, const RowMatrix& eps_hat, int t,
-                    const RowMatrix& x_t, bool clip_sample, Rng& rng) {
+                    const RowMatrix& x_t, bool clip_sample, Rng& rng, float noise_scale) {
   const RowMatrix x0 = predict_original(schedule, eps_hat, t, x_t, clip_sample);
   const double abar = schedule.alpha_bar(t);
   const double abar_prev = schedule.alpha_bar_prev(t);
@@ -48,7 +48,7 @@ RowMatrix ddpm_step(const NoiseSchedule& schedule, const RowMatrix& eps_hat, int
   RowMatrix previous = x0_coef * x0 + xt_coef * x_t;
   if (t > 0) {
     const auto sigma = static_cast<float>(std::sqrt(schedule.posterior_variance(t)));
-    previous += sigma * standard_normal(x_t.rows(), x_t.cols(), rng);
+    previous += (noise_scale * sigma) * standard_normal(x_t.rows(), x_t.cols(), rng);
   }
   return previous;
 }
@@ -89,11 +89,17 @@ RowMatrix sample(const NoiseSchedule& schedule, NoisePredictor& predictor, const
                                 ") must be a multiple of the batch size (" +
                                 std::to_string(request.batch) + ")");
   }
-  RowMatrix x = standard_normal(static_cast<Eigen::Index>(request.batch) * request.horizon,
+  if (!(request.noise_scale >= 0.0f) || !std::isfinite(request.noise_scale)) {
+    throw std::invalid_argument("sample: noise_scale must be finite and >= 0 (got " +
+                                std::to_string(request.noise_scale) + ")");
+  }
+  RowMatrix x = request.noise_scale *
+                standard_normal(static_cast<Eigen::Index>(request.batch) * request.horizon,
                                 request.action_dim, rng);
   if (request.kind == SamplerKind::kDdpm) {
     for (int t = schedule.num_timesteps() - 1; t >= 0; --t) {
-      x = ddpm_step(schedule, predictor.predict_noise(x, t, cond), t, x, request.clip_sample, rng);
+      x = ddpm_step(schedule, predictor.predict_noise(x, t, cond), t, x, request.clip_sample, rng,
+                    request.noise_scale);
     }
     return x;
   }

@@ -84,6 +84,8 @@ TEST(DiffusionPlanner, RejectsMismatchedNormalisersAndHistories) {
   config.obs_dim = 3;
   EXPECT_THAT([&] { DiffusionPlanner(config, planner_normalizer(), oracle); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("config expects 3 and 1")));
+  EXPECT_THAT([&] { DiffusionPlanner(planner_config(), planner_normalizer(), oracle, -1.0f); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("noise_scale must be finite")));
   DiffusionPlanner planner(planner_config(), planner_normalizer(), oracle);
   Rng rng(0);
   EXPECT_THAT(

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "ddpm_policy/sampler.hpp"
 
@@ -90,13 +91,14 @@ TEST(Sampler, DdimFinalStepReturnsPredictedOriginal) {
 }
 
 /// Mean and standard deviation of the sampler's output for N(mean, std^2) data and the exact
-/// predictor. Every step is affine in x_t plus independent noise, so the moments follow a scalar
-/// recursion, computed here in double precision independently of the sampler code.
+/// predictor, with x_T and DDPM's step noise scaled by `noise_scale`. Every step is affine in x_t
+/// plus independent noise, so the moments follow a scalar recursion, computed here in double
+/// precision independently of the sampler code.
 std::pair<double, double> exact_output_moments(const NoiseSchedule& schedule,
                                                const std::vector<int>& timesteps, bool ddpm,
-                                               double mean, double std) {
-  double m = 0.0;  // x_T ~ N(0, 1)
-  double v = 1.0;
+                                               double mean, double std, double noise_scale = 1.0) {
+  double m = 0.0;  // x_T ~ N(0, noise_scale^2)
+  double v = noise_scale * noise_scale;
   for (std::size_t i = 0; i < timesteps.size(); ++i) {
     const int t = timesteps[i];
     const double a = std::sqrt(schedule.alpha_bar(t));
@@ -116,7 +118,7 @@ std::pair<double, double> exact_output_moments(const NoiseSchedule& schedule,
       const double ct = std::sqrt(schedule.alpha(t)) * (1.0 - abar_prev) / (b * b);
       gain = c0 * o1 + ct;
       shift = c0 * o0;
-      noise_variance = t > 0 ? schedule.posterior_variance(t) : 0.0;
+      noise_variance = t > 0 ? noise_scale * noise_scale * schedule.posterior_variance(t) : 0.0;
     } else {
       const double abar_prev =
           i + 1 < timesteps.size() ? schedule.alpha_bar(timesteps[i + 1]) : 1.0;
@@ -184,6 +186,37 @@ TEST(Sampler, DdimIsDeterministicWithTheExactMomentsForGaussianData) {
   EXPECT_NEAR(expected.second, 0.25, 0.25 * 0.25);
 }
 
+TEST(Sampler, AScaledNoiseNarrowsDdpmToTheExactMomentsAndZeroMakesDdimOnePlan) {
+  const NoiseSchedule schedule = NoiseSchedule::squaredcos_cap_v2(100);
+  GaussianOracle oracle(schedule, row({0.3f}), row({0.5f}));
+  SampleRequest request;
+  request.batch = 4000;
+  request.horizon = 1;
+  request.action_dim = 1;
+  request.clip_sample = false;
+  request.noise_scale = 0.5f;
+  Rng rng(7);
+  const RowMatrix cond = RowMatrix::Zero(4000, 1);
+  const RowMatrix narrowed = sample(schedule, oracle, cond, request, rng);
+  std::vector<int> all_steps(100);
+  for (int i = 0; i < 100; ++i) all_steps[i] = 99 - i;
+  const auto expected = exact_output_moments(schedule, all_steps, true, 0.3, 0.5, 0.5);
+  const auto measured = column_moments(narrowed, 0);
+  EXPECT_NEAR(measured.first, expected.first, 4.0 * expected.second / std::sqrt(4000.0));
+  EXPECT_NEAR(measured.second, expected.second, 4.0 * expected.second / std::sqrt(8000.0));
+  EXPECT_LT(expected.second, 0.6 * 0.5);  // well inside the data's spread
+
+  request.kind = SamplerKind::kDdim;
+  request.inference_steps = 10;
+  request.noise_scale = 0.0f;
+  const RowMatrix one_plan = sample(schedule, oracle, cond, request, rng);
+  const auto at_zero = exact_output_moments(schedule, ddim_timesteps(100, 10), false, 0.3, 0.5, 0);
+  EXPECT_EQ(at_zero.second, 0.0);
+  EXPECT_NEAR(one_plan(0, 0), at_zero.first, 1e-5);
+  EXPECT_NEAR(at_zero.first, 0.3, 0.03);  // the data's mean
+  EXPECT_EQ(one_plan.maxCoeff(), one_plan.minCoeff());
+}
+
 TEST(Sampler, DdimRecoversAPointMassInOneStep) {
   const NoiseSchedule schedule = NoiseSchedule::squaredcos_cap_v2(100);
   GaussianOracle oracle(schedule, row({-0.7f, 0.2f}), row({0.0f, 0.0f}));
@@ -213,6 +246,11 @@ TEST(Sampler, RejectsMismatchedShapes) {
   Rng rng(0);
   EXPECT_THAT([&] { sample(schedule, oracle, RowMatrix::Zero(3, 1), request, rng); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("cond rows (3)")));
+  for (const float bad : {-0.5f, std::numeric_limits<float>::quiet_NaN()}) {
+    request.noise_scale = bad;
+    EXPECT_THAT([&] { sample(schedule, oracle, RowMatrix::Zero(2, 1), request, rng); },
+                ThrowsMessage<std::invalid_argument>(HasSubstr("noise_scale must be finite")));
+  }
 }
 
 }  // namespace

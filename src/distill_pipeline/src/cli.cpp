@@ -88,8 +88,9 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   run_command->add_option("--seed", options.seed, "master seed (replaces the preset's)");
   run_command->add_flag("--overwrite", options.overwrite,
                         "replace a run directory that holds a different config");
-  run_command->add_option("--stop-after", options.stop_after,
-                          "stop once this stage is finished (ppo, collect, filter, bc, ddpm, eval)");
+  run_command->add_option(
+      "--stop-after", options.stop_after,
+      "stop once this stage is finished (ppo, collect, filter, bc, ddpm, eval)");
   run_command
       ->add_option("--reuse", options.reuse,
                    "copy the finished stages of another run whose config agrees with this one "

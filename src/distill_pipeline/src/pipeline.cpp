@@ -38,7 +38,8 @@ const std::vector<Stage>& stages() {
        run_ddpm_stage,
        {kDdpmCheckpoint, kDdpmLoss},
        {"ddpm"},
-       {"ddpm.sampler", "ddpm.inference_steps"},  // eval's choice: training does not use them
+       // eval's choice: training does not use them
+       {"ddpm.sampler", "ddpm.inference_steps", "ddpm.noise_scale"},
        {"filter"}},
       {"eval", run_eval_stage, {}, {"eval"}, {}, {"ppo", "bc", "ddpm"}},
       {"report", run_report_stage, {}, {}, {}, {"ppo", "collect", "filter", "bc", "ddpm", "eval"}}};

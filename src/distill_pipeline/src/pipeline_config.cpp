@@ -59,6 +59,21 @@ void write_training_threads(YAML::Emitter& out, int threads) {
   if (threads != 1) out << YAML::Key << "threads" << YAML::Value << threads;
 }
 
+constexpr double kMaxNoiseScale = 100.0;
+
+// The optional `noise_scale` field of the ddpm section: 1 when absent, and then not written.
+float sampling_noise_scale(YamlFields& fields) {
+  return fields.has("noise_scale")
+             ? static_cast<float>(fields.number("noise_scale", 0.0, kMaxNoiseScale))
+             : 1.0f;
+}
+
+void write_sampling_noise_scale(YAML::Emitter& out, float noise_scale) {
+  if (noise_scale != 1.0f) {
+    out << YAML::Key << "noise_scale" << YAML::Value << YAML::Precision(9) << noise_scale;
+  }
+}
+
 const std::map<std::string, ppo::ActionMode>& action_mode_names() {
   static const std::map<std::string, ppo::ActionMode> names = {
       {"stochastic", ppo::ActionMode::kStochastic},
@@ -250,6 +265,7 @@ PipelineConfig load_pipeline_config(const std::filesystem::path& path) {
   }
   YamlFields ddpm = top.section("ddpm");
   config.ddpm_threads = training_threads(ddpm);
+  config.ddpm_noise_scale = sampling_noise_scale(ddpm);
   config.ddpm = read_ddpm(ddpm, file);
 
   YamlFields eval = top.section("eval");
@@ -309,6 +325,7 @@ std::string to_yaml(const PipelineConfig& config) {
   out << YAML::Key << "ddpm" << YAML::Value << YAML::BeginMap;
   ddpm_policy::visit_config_fields(config.ddpm, DdpmFieldWriter{out});
   write_training_threads(out, config.ddpm_threads);
+  write_sampling_noise_scale(out, config.ddpm_noise_scale);
   out << YAML::EndMap;
   out << YAML::Key << "eval" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "episodes" << YAML::Value << config.eval.episodes;

@@ -35,8 +35,9 @@ std::vector<std::string> record_chosen_episodes(const StageContext& context,
   for (std::size_t p = 0; p < policies.size(); ++p) {
     const std::vector<eval::EpisodeMetrics>& episodes = report.episodes[p];
     for (const bool success : {true, false}) {
-      const auto chosen = std::find_if(episodes.begin(), episodes.end(),
-                                       [&](const eval::EpisodeMetrics& e) { return e.success == success; });
+      const auto chosen =
+          std::find_if(episodes.begin(), episodes.end(),
+                       [&](const eval::EpisodeMetrics& e) { return e.success == success; });
       if (chosen == episodes.end()) continue;
       eval::SimEnvironment environment(assistive_sim::Env(make_task(), env_config(config)));
       environment.reset(chosen->seed);
@@ -56,10 +57,9 @@ std::vector<std::string> record_chosen_episodes(const StageContext& context,
                     << replay.success << " vs " << chosen->success << ", length " << replay.length
                     << " vs " << chosen->length << ")" << std::endl;
       }
-      const std::string relative =
-          eval::recording_path("", eval::policy_slug(policies[p].name),
-                               static_cast<int>(chosen - episodes.begin()))
-              .string();
+      const std::string relative = eval::recording_path("", eval::policy_slug(policies[p].name),
+                                                        static_cast<int>(chosen - episodes.begin()))
+                                       .string();
       eval::write_recording(context.run.path(relative), recording);
       outputs.push_back(relative);
     }
@@ -83,10 +83,9 @@ std::vector<std::string> run_eval_stage(const StageContext& context) {
       {policy_names::kPpoDeterministic, ppo_policy(ppo::ActionMode::kDeterministic)},
       {policy_names::kDiffusion, [ddpm_path, &config]() -> std::unique_ptr<eval::Policy> {
          // The config's sampler, which a run reusing another run's ddpm stage may change.
-         const ddpm_policy::SamplerSettings sampler{config.ddpm.sampler,
-                                                    config.ddpm.inference_steps};
-         return std::make_unique<DiffusionEvalPolicy>(
-             ddpm_policy::load_policy(ddpm_path, sampler));
+         const ddpm_policy::SamplerSettings sampler{
+             config.ddpm.sampler, config.ddpm.inference_steps, config.ddpm_noise_scale};
+         return std::make_unique<DiffusionEvalPolicy>(ddpm_policy::load_policy(ddpm_path, sampler));
        }}};
   if (config.bc) {
     const std::string bc_path = context.run.path(run_files::kBcPolicy).string();

@@ -138,12 +138,12 @@ void write_contact_sheets(const RunDirectory& run, eval::Report& report,
       eval::write_png(run.path(relative), renderer.contact_sheet(kKeyframes));
       outputs.push_back(relative);
       const std::string episode = stem.substr(stem.rfind('_') + 1);
-      report.figures.push_back(
-          {recording.policy + ", episode " + episode + " (seed " + std::to_string(recording.seed) +
-               "): " + (recording.success ? "success" : "failure") + ", " +
-               std::to_string(kKeyframes) + " keyframes of " +
-               std::to_string(renderer.frame_count() - 1) + " steps",
-           "sheets/" + stem + ".png"});
+      report.figures.push_back({recording.policy + ", episode " + episode + " (seed " +
+                                    std::to_string(recording.seed) +
+                                    "): " + (recording.success ? "success" : "failure") + ", " +
+                                    std::to_string(kKeyframes) + " keyframes of " +
+                                    std::to_string(renderer.frame_count() - 1) + " steps",
+                                "sheets/" + stem + ".png"});
     }
   } catch (const std::runtime_error& e) {  // no OSMesa context: the tables still matter
     report.notes.push_back(std::string("Contact sheets not rendered: ") + e.what() + ".");
@@ -183,9 +183,8 @@ std::vector<std::string> write_report_files(const RunDirectory& run, const Pipel
           "), seed " + std::to_string(config.seed) + ".",
       "Data: " + filter.at("rollouts").dump() +
           (config.collect.mode == ppo::ActionMode::kStochastic ? " stochastic" : " deterministic") +
-          " PPO roll-outs; the diffusion policy learned from " +
-          filter.at("trajectories").dump() + " trajectories (" +
-          filter.at("collected_successes").dump() + " collected successes, " +
+          " PPO roll-outs; the diffusion policy learned from " + filter.at("trajectories").dump() +
+          " trajectories (" + filter.at("collected_successes").dump() + " collected successes, " +
           filter.at("training_successes").dump() + " kept from training" +
           (filter.at("filled_with_best_failures").get<int>() > 0
                ? ", " + filter.at("filled_with_best_failures").dump() +

@@ -172,6 +172,21 @@ TEST(PipelineConfig, TrainingThreadsAreReadAndAConfigWithoutThemKeepsItsCanonica
   EXPECT_FALSE(tiny_written["ddpm"]["threads"].IsDefined());
 }
 
+TEST(PipelineConfig, TheSamplingNoiseScaleIsOptionalAndWrittenOnlyWhenSet) {
+  const distill_pipeline::PipelineConfig tiny = distill_pipeline::load_pipeline_config(
+      distill_pipeline::preset_path(kConfigDir, "feeding", "tiny"));
+  EXPECT_EQ(tiny.ddpm_noise_scale, 1.0f);
+  EXPECT_FALSE(YAML::Load(distill_pipeline::to_yaml(tiny))["ddpm"]["noise_scale"].IsDefined());
+  const auto path = edited_preset("  n_emb: 32", "  n_emb: 32\n  noise_scale: 0.25");
+  const distill_pipeline::PipelineConfig cooled = distill_pipeline::load_pipeline_config(path);
+  EXPECT_EQ(cooled.ddpm_noise_scale, 0.25f);
+  const std::string written = distill_pipeline::to_yaml(cooled);
+  EXPECT_EQ(YAML::Load(written)["ddpm"]["noise_scale"].as<float>(), 0.25f);
+  std::ofstream(path) << written;
+  EXPECT_EQ(distill_pipeline::load_pipeline_config(path).ddpm_noise_scale, 0.25f);
+  std::filesystem::remove(path);
+}
+
 TEST(PipelineConfig, RejectsUnknownTasksAndPresets) {
   EXPECT_THAT([] { distill_pipeline::preset_path(kConfigDir, "cooking", "quick"); },
               fails_with("unknown task 'cooking' (expected one of: feeding, drinking"));
@@ -228,6 +243,9 @@ TEST(PipelineConfig, NamesTheFileAndFieldOfEveryBadValue) {
   path = edited_preset("  n_emb: 32", "  n_emb: 32\n  threads: many");
   EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
               fails_with(name(path) + "ddpm.threads must be an integer (got 'many')"));
+  path = edited_preset("  n_emb: 32", "  n_emb: 32\n  noise_scale: -1");
+  EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
+              fails_with(name(path) + "ddpm.noise_scale must be in [0, 100] (got -1)"));
   path = edited_preset("task: feeding", "task: cooking");
   EXPECT_THAT([&] { distill_pipeline::load_pipeline_config(path); },
               fails_with(name(path) + "task must be one of"));

@@ -191,11 +191,13 @@ TEST(PipelineEndToEnd, AnAblationOfTheDdpmSectionReusesPpoAndTheDataOfAnotherRun
   distill_pipeline::run_pipeline(request);
   EXPECT_THAT(again.str(), testing::Not(testing::HasSubstr("starting")));
 
-  // Another sampler is eval's choice only: the trained diffusion policy is reused too.
+  // Another sampler or sampling temperature is eval's choice only: the trained diffusion policy
+  // is reused too.
   const auto resampled = scratch_dir("reuse_resampled");
   distill_pipeline::RunRequest sampled = tiny_request(resampled);
   sampled.config.ddpm.sampler = ddpm_policy::SamplerKind::kDdpm;  // the tiny preset: DDIM-4
   sampled.config.ddpm.inference_steps = sampled.config.ddpm.train_timesteps;
+  sampled.config.ddpm_noise_scale = 0.5f;
   sampled.reuse_from = base;
   std::ostringstream sampled_log;
   sampled.log = &sampled_log;

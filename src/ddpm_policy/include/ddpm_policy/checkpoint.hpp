@@ -51,6 +51,7 @@ TrainingState load_checkpoint(const std::string& path);
 struct SamplerSettings {
   SamplerKind sampler = SamplerKind::kDdpm;
   int inference_steps = 100;  ///< denoising passes per plan
+  float noise_scale = 1.0f;   ///< SampleRequest::noise_scale (1: the model's distribution)
 };
 
 /// The deployable policy from a checkpoint: the EMA model behind the configured sampler (or

@@ -13,9 +13,10 @@ namespace ddpm_policy {
 
 class DiffusionPlanner : public ActionPlanner {
  public:
-  /// Validates the config and that the normalisers have obs_dim and action_dim features.
+  /// Validates the config and that the normalisers have obs_dim and action_dim features;
+  /// `noise_scale` is SampleRequest's (1: the model's distribution).
   DiffusionPlanner(const Config& config, PolicyNormalizer normalizer,
-                   std::shared_ptr<NoisePredictor> predictor);
+                   std::shared_ptr<NoisePredictor> predictor, float noise_scale = 1.0f);
 
   int obs_dim() const override { return config_.obs_dim; }
   int action_dim() const override { return config_.action_dim; }

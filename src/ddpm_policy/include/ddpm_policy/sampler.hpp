@@ -29,16 +29,20 @@ struct SampleRequest {
   SamplerKind kind = SamplerKind::kDdpm;  ///< DDPM (all K steps) or DDIM
   int inference_steps = 100;              ///< DDIM passes; DDPM always uses all K
   bool clip_sample = true;                ///< clip predicted x0 to [-1, 1]
+  /// Multiplies x_T and DDPM's per-step noise (a sampling temperature): 1 samples the model's
+  /// distribution, below 1 draws plans nearer its modes, 0 with DDIM gives one plan per
+  /// observation. Must be finite and >= 0.
+  float noise_scale = 1.0f;
 };
 
 /// x0_hat = (x_t - sqrt(1 - abar[t]) eps) / sqrt(abar[t]), clipped to [-1, 1] when asked.
 RowMatrix predict_original(const NoiseSchedule& schedule, const RowMatrix& eps_hat, int t,
                            const RowMatrix& x_t, bool clip_sample);
 
-/// One DDPM step t -> t-1: the posterior mean of (x_t, x0_hat) plus fixed_small noise
-/// (none at t = 0).
+/// One DDPM step t -> t-1: the posterior mean of (x_t, x0_hat) plus fixed_small noise times
+/// `noise_scale` (none at t = 0).
 RowMatrix ddpm_step(const NoiseSchedule& schedule, const RowMatrix& eps_hat, int t,
-                    const RowMatrix& x_t, bool clip_sample, Rng& rng);
+                    const RowMatrix& x_t, bool clip_sample, Rng& rng, float noise_scale = 1.0f);
 
 /// One deterministic DDIM step t -> prev_t (prev_t < 0 means the final step, abar_prev = 1):
 /// sqrt(abar_prev) x0_hat + sqrt(1 - abar_prev) eps_hat.
@@ -48,8 +52,9 @@ RowMatrix ddim_step(const NoiseSchedule& schedule, const RowMatrix& eps_hat, int
 /// DDIM's visiting order: (i * (K / steps)) for i = steps-1 .. 0 (diffusers set_timesteps).
 std::vector<int> ddim_timesteps(int num_train_timesteps, int inference_steps);
 
-/// Draws x_T ~ N(0, I) of shape (B*Tp, Da) and denoises it with `predictor`; cond is
-/// (B*To, Do). Returns x_0 in normalised action units.
+/// Draws x_T ~ N(0, noise_scale^2 I) of shape (B*Tp, Da) and denoises it with `predictor`; cond
+/// is (B*To, Do). Returns x_0 in normalised action units. Throws std::invalid_argument for a bad
+/// request.
 RowMatrix sample(const NoiseSchedule& schedule, NoisePredictor& predictor, const RowMatrix& cond,
                  const SampleRequest& request, Rng& rng);
 

@@ -18,8 +18,8 @@ void validate_trajectories(const std::vector<Trajectory>& trajectories, const st
 /// Validates `trajectories` (as validate_trajectories) and reconciles a config's sizes with
 /// them: a 0 takes the data's size, any other value must equal it. `where` prefixes the
 /// std::invalid_argument message.
-void take_dims_from_data(const std::vector<Trajectory>& trajectories, int& obs_dim,
-                         int& action_dim, const std::string& where);
+void take_dims_from_data(const std::vector<Trajectory>& trajectories, int& obs_dim, int& action_dim,
+                         const std::string& where);
 
 /// All observations (rows) of all trajectories stacked, and the same for actions.
 RowMatrix stack_observations(const std::vector<Trajectory>& trajectories);

@@ -67,6 +67,10 @@ struct PipelineConfig {
   // were.
   int bc_threads = 1;
   int ddpm_threads = 1;
+  // The evaluated diffusion policy's sampling temperature (`noise_scale` in the ddpm section;
+  // ddpm_policy::SampleRequest::noise_scale): 1, the model's distribution, when absent, and then
+  // not written. Like ddpm.sampler it is eval's choice: a run changing it reuses the training.
+  float ddpm_noise_scale = 1.0f;
   EvalConfig eval;
 };
 
