@@ -23,7 +23,9 @@ Tensor dropout(const Tensor& x, float p, bool training, Generator& generator) {
   const int64_t n = x.numel();
   const float scale = 1.0f / (1.0f - p);
   auto mask = std::make_shared<FloatBuffer>(static_cast<size_t>(n));
-  for (int64_t i = 0; i < n; ++i) (*mask)[i] = generator.uniform() < p ? 0.0f : scale;
+  float* keep = mask->data();
+  generator.fill_uniform(keep, n);  // then uniform < p drops, without a branch per element
+  for (int64_t i = 0; i < n; ++i) keep[i] = keep[i] < p ? 0.0f : scale;
   Tensor out = detail::empty_like_shape(x.shape());
   detail::array(out.data(), n) =
       detail::array(x.data(), n) * detail::array(static_cast<const float*>(mask->data()), n);

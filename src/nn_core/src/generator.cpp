@@ -42,6 +42,10 @@ float Generator::uniform() {
   return static_cast<float>(next_u64() >> 40) * 0x1.0p-24f;
 }
 
+void Generator::fill_uniform(float* out, int64_t count) {
+  for (int64_t i = 0; i < count; ++i) out[i] = uniform();
+}
+
 double Generator::uniform_double() {
   return static_cast<double>(next_u64() >> 11) * 0x1.0p-53;
 }

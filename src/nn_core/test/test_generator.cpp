@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "nn_core/generator.hpp"
 
@@ -11,6 +12,14 @@ TEST(Generator, SameSeedGivesSameStreamAndOtherSeedsDiffer) {
     EXPECT_EQ(x, b.next_u64());
     EXPECT_NE(x, c.next_u64());
   }
+}
+
+TEST(Generator, FillUniformDrawsWhatSuccessiveUniformCallsDraw) {
+  nn_core::Generator one_by_one(7), filled(7);
+  std::vector<float> values(1001);
+  filled.fill_uniform(values.data(), static_cast<int64_t>(values.size()));
+  for (const float value : values) EXPECT_EQ(value, one_by_one.uniform());
+  EXPECT_EQ(filled.next_u64(), one_by_one.next_u64());  // the stream continues in step
 }
 
 TEST(Generator, UniformAndNormalHaveTheRightMoments) {

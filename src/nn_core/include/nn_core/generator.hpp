@@ -15,6 +15,8 @@ class Generator {
   uint64_t next_u64();
   /// Uniform in [0, 1) with 24 random bits.
   float uniform();
+  /// Fills out[0, count) with what `count` calls of uniform() would return, in order (faster).
+  void fill_uniform(float* out, int64_t count);
   /// Uniform in [0, 1) with 53 random bits.
   double uniform_double();
   /// Standard normal by the Box-Muller transform (the second draw of each pair is cached).
