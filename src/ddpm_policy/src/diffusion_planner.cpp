@@ -1,6 +1,5 @@
 #include "ddpm_policy/diffusion_planner.hpp"
 
-#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -14,10 +13,7 @@ DiffusionPlanner::DiffusionPlanner(const Config& config, PolicyNormalizer normal
       schedule_(NoiseSchedule::from_config(config)) {
   config_.validate("DiffusionPlanner");
   if (!predictor_) throw std::invalid_argument("DiffusionPlanner: predictor is null");
-  if (!(noise_scale >= 0.0f) || !std::isfinite(noise_scale)) {
-    throw std::invalid_argument("DiffusionPlanner: noise_scale must be finite and >= 0 (got " +
-                                std::to_string(noise_scale) + ")");
-  }
+  require_noise_scale(noise_scale, "DiffusionPlanner");
   if (normalizer_.obs.dim() != config_.obs_dim || normalizer_.action.dim() != config_.action_dim) {
     throw std::invalid_argument(
         "DiffusionPlanner: normalisers have " + std::to_string(normalizer_.obs.dim()) +

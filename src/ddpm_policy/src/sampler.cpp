@@ -25,6 +25,13 @@ void require_same_shape(const RowMatrix& a, const RowMatrix& b, const char* what
 
 }  // namespace
 
+void require_noise_scale(float noise_scale, const std::string& where) {
+  if (!(noise_scale >= 0.0f) || !std::isfinite(noise_scale)) {
+    throw std::invalid_argument(where + ": noise_scale must be finite and >= 0 (got " +
+                                std::to_string(noise_scale) + ")");
+  }
+}
+
 RowMatrix predict_original(const NoiseSchedule& schedule, const RowMatrix& eps_hat, int t,
                            const RowMatrix& x_t, bool clip_sample) {
   require_timestep(schedule, t, "predict_original");
@@ -89,10 +96,7 @@ RowMatrix sample(const NoiseSchedule& schedule, NoisePredictor& predictor, const
                                 ") must be a multiple of the batch size (" +
                                 std::to_string(request.batch) + ")");
   }
-  if (!(request.noise_scale >= 0.0f) || !std::isfinite(request.noise_scale)) {
-    throw std::invalid_argument("sample: noise_scale must be finite and >= 0 (got " +
-                                std::to_string(request.noise_scale) + ")");
-  }
+  require_noise_scale(request.noise_scale, "sample");
   RowMatrix x = request.noise_scale *
                 standard_normal(static_cast<Eigen::Index>(request.batch) * request.horizon,
                                 request.action_dim, rng);

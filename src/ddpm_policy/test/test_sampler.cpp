@@ -131,6 +131,13 @@ std::pair<double, double> exact_output_moments(const NoiseSchedule& schedule,
   return {m, std::sqrt(v)};
 }
 
+/// DDPM's visiting order: K-1 .. 0.
+std::vector<int> every_timestep(int k) {
+  std::vector<int> timesteps(k);
+  for (int i = 0; i < k; ++i) timesteps[i] = k - 1 - i;
+  return timesteps;
+}
+
 std::pair<double, double> column_moments(const RowMatrix& samples, int column) {
   const Eigen::VectorXd values = samples.col(column).cast<double>();
   const double mean = values.mean();
@@ -148,12 +155,11 @@ TEST(Sampler, DdpmOutputHasTheExactMomentsForGaussianData) {
   Rng rng(4);
   const RowMatrix samples = sample(schedule, oracle, RowMatrix::Zero(2000, 1), request, rng);
   ASSERT_EQ(samples.rows(), 4000);
-  std::vector<int> all_steps(100);
-  for (int i = 0; i < 100; ++i) all_steps[i] = 99 - i;
   const double means[] = {0.3, -0.4};
   const double stds[] = {0.5, 0.1};
   for (int j = 0; j < 2; ++j) {
-    const auto expected = exact_output_moments(schedule, all_steps, true, means[j], stds[j]);
+    const auto expected =
+        exact_output_moments(schedule, every_timestep(100), true, means[j], stds[j]);
     const auto measured = column_moments(samples, j);
     EXPECT_NEAR(measured.first, expected.first, 4.0 * expected.second / std::sqrt(4000.0));
     EXPECT_NEAR(measured.second, expected.second, 4.0 * expected.second / std::sqrt(8000.0));
@@ -198,9 +204,7 @@ TEST(Sampler, AScaledNoiseNarrowsDdpmToTheExactMomentsAndZeroMakesDdimOnePlan) {
   Rng rng(7);
   const RowMatrix cond = RowMatrix::Zero(4000, 1);
   const RowMatrix narrowed = sample(schedule, oracle, cond, request, rng);
-  std::vector<int> all_steps(100);
-  for (int i = 0; i < 100; ++i) all_steps[i] = 99 - i;
-  const auto expected = exact_output_moments(schedule, all_steps, true, 0.3, 0.5, 0.5);
+  const auto expected = exact_output_moments(schedule, every_timestep(100), true, 0.3, 0.5, 0.5);
   const auto measured = column_moments(narrowed, 0);
   EXPECT_NEAR(measured.first, expected.first, 4.0 * expected.second / std::sqrt(4000.0));
   EXPECT_NEAR(measured.second, expected.second, 4.0 * expected.second / std::sqrt(8000.0));

@@ -1,6 +1,7 @@
 #pragma once
 // Reverse-process samplers (DDPM ancestral, DDIM deterministic) over any noise predictor,
 // following diffusers 0.11.1 DDPMScheduler.step / DDIMScheduler.step with epsilon prediction.
+#include <string>
 #include <vector>
 
 #include "ddpm_policy/config.hpp"
@@ -34,6 +35,9 @@ struct SampleRequest {
   /// observation. Must be finite and >= 0.
   float noise_scale = 1.0f;
 };
+
+/// Throws std::invalid_argument "WHERE: noise_scale must be finite and >= 0 (got X)" unless it is.
+void require_noise_scale(float noise_scale, const std::string& where);
 
 /// x0_hat = (x_t - sqrt(1 - abar[t]) eps) / sqrt(abar[t]), clipped to [-1, 1] when asked.
 RowMatrix predict_original(const NoiseSchedule& schedule, const RowMatrix& eps_hat, int t,
