@@ -26,6 +26,7 @@ add_library(distill_pipeline
   src/pipeline_config.cpp
   src/ppo_eval_policy.cpp
   src/progress.cpp
+  src/run_comparison.cpp
   src/run_directory.cpp
   src/sha256.cpp
   src/sim_ppo_env.cpp

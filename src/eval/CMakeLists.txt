@@ -23,6 +23,7 @@ add_library(eval
   src/episode_recording.cpp
   src/episodes_csv.cpp
   src/evaluation.cpp
+  src/evaluation_comparison.cpp
   src/image.cpp
   src/mcnemar_test.cpp
   src/parallel_for.cpp
@@ -81,6 +82,7 @@ if(BUILD_TESTING)
     test/test_episode_recording.cpp
     test/test_episodes_csv.cpp
     test/test_evaluation.cpp
+    test/test_evaluation_comparison.cpp
     test/test_image.cpp
     test/test_mcnemar_test.cpp
     test/test_parallel_for.cpp

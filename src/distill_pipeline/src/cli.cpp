@@ -104,6 +104,21 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   report_command->add_option("run_dir", report_dir, "the run directory, e.g. runs/quick-feeding")
       ->required();
 
+  std::vector<std::string> compare_dirs;
+  std::vector<std::string> compare_policies;
+  bool compare_json = false;
+  CLI::App* compare_command = app.add_subcommand(
+      "compare",
+      "Compare the same policies of two finished runs (a run and its ablation) on the "
+      "evaluation seeds both ran: success with Wilson intervals, exact McNemar p, risk.");
+  compare_command->add_option("run_dirs", compare_dirs, "the first and the second run directory")
+      ->required()
+      ->expected(2);
+  compare_command->add_option("--policy", compare_policies,
+                              "a policy to compare, e.g. Diffusion (repeatable; default: every "
+                              "policy both runs evaluated)");
+  compare_command->add_flag("--json", compare_json, "print JSON instead of Markdown");
+
   std::vector<std::string> arguments;
   for (int i = argc - 1; i > 0; --i) arguments.emplace_back(argv[i]);  // CLI11 wants them reversed
   try {
@@ -116,6 +131,13 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   try {
     if (report_command->parsed()) {
       write_report(report_dir, &out);
+      return 0;
+    }
+    if (compare_command->parsed()) {
+      const eval::EvaluationComparison comparison =
+          compare_runs(compare_dirs[0], compare_dirs[1], compare_policies);
+      out << (compare_json ? eval::comparison_json(comparison)
+                           : eval::comparison_markdown(comparison));
       return 0;
     }
     return run(options, err);

@@ -1,9 +1,7 @@
 #include "distill_pipeline/run_directory.hpp"
 
 #include <algorithm>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <stdexcept>
 
 #include "distill_pipeline/sha256.hpp"
@@ -16,14 +14,6 @@ namespace {
 constexpr const char* kConfigFile = "config.yaml";
 constexpr const char* kManifestFile = "manifest.json";
 
-std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::invalid_argument("cannot read " + path.string());
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
 }  // namespace
 
 RunDirectory::RunDirectory(std::filesystem::path root, const std::string& config_yaml,
@@ -31,7 +21,7 @@ RunDirectory::RunDirectory(std::filesystem::path root, const std::string& config
     : root_(std::move(root)), config_hash_(sha256_hex(config_yaml)) {
   const std::filesystem::path config_path = root_ / kConfigFile;
   if (std::filesystem::exists(config_path)) {
-    const std::string existing_hash = sha256_hex(read_text(config_path));
+    const std::string existing_hash = sha256_hex(eval::read_whole_file(config_path));
     if (existing_hash != config_hash_) {
       if (!overwrite) {
         throw std::invalid_argument(
@@ -67,7 +57,7 @@ RunDirectory RunDirectory::open_existing(const std::filesystem::path& root) {
   }
   RunDirectory run;
   run.root_ = root;
-  run.config_hash_ = sha256_hex(read_text(config_path));
+  run.config_hash_ = sha256_hex(eval::read_whole_file(config_path));
   run.read_manifest();
   return run;
 }
@@ -76,7 +66,7 @@ void RunDirectory::read_manifest() {
   const std::filesystem::path path = root_ / kManifestFile;
   stages_.clear();
   try {
-    const nlohmann::json manifest = nlohmann::json::parse(read_text(path));
+    const nlohmann::json manifest = nlohmann::json::parse(eval::read_whole_file(path));
     for (const nlohmann::json& stage : manifest.at("stages")) {
       StageRecord record;
       record.name = stage.at("name").get<std::string>();

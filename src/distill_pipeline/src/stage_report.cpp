@@ -2,7 +2,6 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -19,14 +18,6 @@
 namespace distill_pipeline {
 
 namespace {
-
-std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::invalid_argument("report: cannot read " + path.string());
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
 
 // Table 1 of the paper, for the reference column.
 std::string paper_figures(const std::string& task) {
@@ -56,7 +47,7 @@ struct LearningCurve {
 
 LearningCurve learning_curve(const std::filesystem::path& path) {
   LearningCurve curve;
-  std::istringstream lines(read_text(path));
+  std::istringstream lines(eval::read_whole_file(path));
   int line_number = 0;
   for (std::string line; std::getline(lines, line);) {
     ++line_number;
@@ -85,7 +76,7 @@ LearningCurve learning_curve(const std::filesystem::path& path) {
 // bc/loss.csv: epoch,loss): columns `x` and `y` of every row. A resumed ddpm run appends the steps
 // after its checkpoint again, so the last row of each x wins.
 eval::Series loss_series(const std::filesystem::path& path, std::size_t x, std::size_t y) {
-  std::istringstream lines(read_text(path));
+  std::istringstream lines(eval::read_whole_file(path));
   std::map<double, double> y_by_x;
   std::string line;
   std::getline(lines, line);  // header
@@ -153,8 +144,8 @@ void write_contact_sheets(const RunDirectory& run, eval::Report& report,
 std::vector<std::string> write_report_files(const RunDirectory& run, const PipelineConfig& config,
                                             std::ostream* log) {
   using namespace run_files;
-  const eval::EvalReport evaluation =
-      eval::parse_episodes_csv(read_text(run.path(kEpisodes)), run.path(kEpisodes).string());
+  const eval::EvalReport evaluation = eval::parse_episodes_csv(
+      eval::read_whole_file(run.path(kEpisodes)), run.path(kEpisodes).string());
   eval::BootstrapRequest bootstrap;
   bootstrap.resamples = config.eval.bootstrap_resamples;
   bootstrap.seed = config.seed;
@@ -169,7 +160,7 @@ std::vector<std::string> write_report_files(const RunDirectory& run, const Pipel
 
   nlohmann::json filter;
   try {
-    filter = nlohmann::json::parse(read_text(run.path(kFilterSummary)));
+    filter = nlohmann::json::parse(eval::read_whole_file(run.path(kFilterSummary)));
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument("report: " + run.path(kFilterSummary).string() + ": " + e.what());
   }
@@ -258,11 +249,7 @@ std::vector<std::string> run_report_stage(const StageContext& context) {
 }
 
 void write_report(const std::filesystem::path& run_root, std::ostream* log) {
-  const RunDirectory run = RunDirectory::open_existing(run_root);
-  if (!run.finished("eval")) {
-    throw std::invalid_argument("run directory " + run_root.string() +
-                                " has no finished eval stage; run the pipeline first");
-  }
+  const RunDirectory run = open_evaluated_run(run_root);
   write_report_files(run, load_pipeline_config(run.path("config.yaml")), log);
 }
 

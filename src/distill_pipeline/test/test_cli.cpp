@@ -3,9 +3,13 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "distill_pipeline/cli.hpp"
+#include "distill_pipeline/run_directory.hpp"
+#include "eval/atomic_file.hpp"
+#include "eval/episodes_csv.hpp"
 
 namespace {
 
@@ -38,6 +42,7 @@ TEST(Cli, HelpDescribesTheCommandsAndTheirOptions) {
   Outcome help = cli({"--help"});
   EXPECT_EQ(help.status, 0);
   EXPECT_THAT(help.out, testing::AllOf(testing::HasSubstr("run"), testing::HasSubstr("report"),
+                                       testing::HasSubstr("compare"),
                                        testing::HasSubstr("quick preset on Feeding")));
   help = cli({"run", "--help"});
   EXPECT_EQ(help.status, 0);
@@ -46,6 +51,11 @@ TEST(Cli, HelpDescribesTheCommandsAndTheirOptions) {
   help = cli({"report", "--help"});
   EXPECT_EQ(help.status, 0);
   EXPECT_THAT(help.out, testing::HasSubstr("run_dir"));
+  help = cli({"compare", "--help"});
+  EXPECT_EQ(help.status, 0);
+  EXPECT_THAT(help.out,
+              testing::AllOf(testing::HasSubstr("run_dirs"), testing::HasSubstr("--policy"),
+                             testing::HasSubstr("--json")));
 }
 
 TEST(Cli, BadInputPrintsAnErrorAndExitsWithStatusTwo) {
@@ -97,6 +107,66 @@ TEST(Cli, RefusesARunDirectoryOfAnotherConfigAndLeavesItIntact) {
   EXPECT_EQ(kept.str(), "task: feeding\npreset: someone-else\n");
   EXPECT_FALSE(std::filesystem::exists(out / "manifest.json"));
   std::filesystem::remove_all(out);
+}
+
+// A run directory whose eval stage finished with `successes` of "Diffusion" and "PPO
+// stochastic" on seeds 100..109 ('1' a success), written as the eval stage writes it.
+void write_evaluated_run(const std::filesystem::path& root, const std::string& diffusion,
+                         const std::string& ppo) {
+  distill_pipeline::RunDirectory run(root, "task: feeding\n", false);
+  eval::EvalReport report;
+  report.seeds = eval::consecutive_seeds(100, 10);
+  report.policy_names = {"PPO stochastic", "Diffusion"};
+  for (const std::string& outcomes : {ppo, diffusion}) {
+    std::vector<eval::EpisodeMetrics> episodes(report.seeds.size());
+    for (std::size_t i = 0; i < episodes.size(); ++i) {
+      episodes[i].seed = report.seeds[i];
+      episodes[i].success = outcomes[i] == '1';
+      episodes[i].length = 50;
+    }
+    report.episodes.push_back(episodes);
+  }
+  eval::write_file_atomically(run.path("eval/episodes.csv"), eval::episodes_csv(report));
+  run.mark_finished("eval", {"eval/episodes.csv"}, 1.0);
+}
+
+TEST(Cli, ComparePairsTwoRunsOnTheirSharedSeeds) {
+  const auto dir = scratch("compare");
+  const std::string first = (dir / "first").string();
+  const std::string second = (dir / "second").string();
+  write_evaluated_run(first, "1100000000", "1111100000");
+  write_evaluated_run(second, "0011111111", "1111100000");
+
+  Outcome outcome = cli({"compare", first, second});
+  EXPECT_EQ(outcome.status, 0) << outcome.err;
+  EXPECT_THAT(outcome.out, testing::HasSubstr("Paired on 10 shared episode seeds. First: " + first +
+                                              "; second: " + second + "."));
+  EXPECT_THAT(outcome.out, testing::HasSubstr("| PPO stochastic | 50.0 % (5/10)"));
+  EXPECT_THAT(outcome.out, testing::HasSubstr("| +60.0 points | 2 | 8 | 0.1094 |"));
+
+  outcome = cli({"compare", first, second, "--policy", "Diffusion", "--json"});
+  EXPECT_EQ(outcome.status, 0) << outcome.err;
+  const nlohmann::json json = nlohmann::json::parse(outcome.out);
+  ASSERT_EQ(json.at("policies").size(), 1u);
+  EXPECT_EQ(json.at("policies").at(0).at("policy"), "Diffusion");
+  EXPECT_EQ(json.at("policies").at(0).at("second_only_successes"), 8);
+
+  const std::string unevaluated = (dir / "unevaluated").string();
+  distill_pipeline::RunDirectory(unevaluated, "task: feeding\n", false);
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"compare", first, second, "--policy", "MLP BC"},
+       "error: " + first + ": no policy \"MLP BC\" (it has PPO stochastic, Diffusion)"},
+      {{"compare", first, unevaluated},
+       "error: run directory " + unevaluated + " has no finished eval stage"},
+      {{"compare", first, (dir / "missing").string()}, "has no config.yaml"},
+      {{"compare", first}, "error: "}};
+  for (const auto& [arguments, message] : cases) {
+    outcome = cli(arguments);
+    EXPECT_EQ(outcome.status, 2) << arguments.back();
+    EXPECT_THAT(outcome.err, testing::HasSubstr(message));
+    EXPECT_EQ(outcome.out, "");
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -4,10 +4,24 @@
 
 #include <atomic>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <system_error>
 
 namespace eval {
+
+std::string read_whole_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  // A directory opens as a stream that reads nothing.
+  std::error_code ignored;
+  if (!in || std::filesystem::is_directory(path, ignored)) {
+    throw std::invalid_argument("cannot read " + path.string());
+  }
+  std::stringstream contents;
+  contents << in.rdbuf();  // an empty file sets failbit on `contents` only
+  if (in.bad()) throw std::invalid_argument("cannot read " + path.string());
+  return contents.str();
+}
 
 std::filesystem::path temporary_sibling(const std::filesystem::path& path) {
   // pid and a process-wide counter keep concurrent writers (processes and threads) apart.

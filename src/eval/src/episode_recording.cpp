@@ -3,9 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <stdexcept>
 
 #include "eval/atomic_file.hpp"
@@ -284,11 +282,7 @@ void write_recording(const std::filesystem::path& path, const EpisodeRecording& 
 }
 
 EpisodeRecording read_recording(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::invalid_argument("cannot read " + path.string());
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_recording_json(text.str(), path.string());
+  return parse_recording_json(read_whole_file(path), path.string());
 }
 
 }  // namespace eval

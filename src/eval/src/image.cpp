@@ -4,8 +4,6 @@
 
 #include <algorithm>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "eval/atomic_file.hpp"
@@ -150,11 +148,7 @@ void write_png(const std::filesystem::path& path, const Image& image) {
 }
 
 Image read_png(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::invalid_argument("cannot read " + path.string());
-  std::stringstream bytes;
-  bytes << in.rdbuf();
-  return decode_png(bytes.str(), path.string());
+  return decode_png(read_whole_file(path), path.string());
 }
 
 std::vector<int> keyframe_steps(int last, int count) {

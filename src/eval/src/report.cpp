@@ -1,9 +1,11 @@
 #include "eval/report.hpp"
 
-#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+
+#include "markdown_numbers.hpp"
+#include "summary_json.hpp"
 
 namespace eval {
 
@@ -24,25 +26,10 @@ TaskResult task_result(const std::string& task, const EvalReport& evaluation,
   return result;
 }
 
-namespace {
-
-std::string format(const char* pattern, double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, pattern, value);
-  return buffer;
-}
-
-std::string percent(double fraction) {
-  return format("%.1f", 100.0 * fraction);
-}
-
-std::string p_value(double p) {
-  return p < 1e-4 ? "< 0.0001" : format("%.4f", p);
-}
-
-}  // namespace
-
 std::string report_markdown(const Report& report) {
+  using markdown::format;
+  using markdown::p_value;
+  using markdown::percent;
   std::ostringstream md;
   md << "# " << report.title << "\n\n";
   for (const TaskResult& task : report.tasks) {
@@ -66,8 +53,7 @@ std::string report_markdown(const Report& report) {
     md << ' ';
     for (std::size_t i = 0; i < task.policies.size(); ++i) {
       const Interval& interval = task.policies[i].success_interval;
-      md << (i ? "; " : "") << '[' << percent(interval.lower) << ", " << percent(interval.upper)
-         << "] %";
+      md << (i ? "; " : "") << markdown::interval_percent(interval);
     }
     md << " |";
     for (const PairedComparison& c : task.comparisons) md << ' ' << p_value(c.test.p_value) << " |";
@@ -116,32 +102,12 @@ std::string report_markdown(const Report& report) {
   return md.str();
 }
 
-namespace {
-
-nlohmann::json interval_json(const Interval& interval) {
-  return {{"lower", interval.lower}, {"upper", interval.upper}};
-}
-
-}  // namespace
-
 std::string report_json(const Report& report) {
   nlohmann::json tasks = nlohmann::json::array();
   for (const TaskResult& task : report.tasks) {
     nlohmann::json policies = nlohmann::json::array();
     for (const PolicySummary& p : task.policies) {
-      policies.push_back({{"name", p.name},
-                          {"episodes", p.episodes},
-                          {"successes", p.successes},
-                          {"success_rate", p.success_rate},
-                          {"success_interval_wilson95", interval_json(p.success_interval)},
-                          {"mean_return", p.mean_return},
-                          {"return_interval_bootstrap", interval_json(p.return_interval)},
-                          {"mean_length", p.mean_length},
-                          {"mean_steps_to_success", p.mean_steps_to_success},
-                          {"mean_max_force_on_human", p.mean_max_force_on_human},
-                          {"mean_force_on_human", p.mean_force_on_human},
-                          {"mean_steps_force_above_limit", p.mean_steps_force_above_limit},
-                          {"mean_task_counters", p.mean_task_counters}});
+      policies.push_back(summary_json(p));
     }
     nlohmann::json comparisons = nlohmann::json::array();
     for (const PairedComparison& c : task.comparisons) {
@@ -161,8 +127,10 @@ std::string report_json(const Report& report) {
   for (const ReportFigure& figure : report.figures) {
     figures.push_back({{"caption", figure.caption}, {"path", figure.path}});
   }
-  return nlohmann::json{
-             {"title", report.title}, {"tasks", tasks}, {"notes", report.notes}, {"figures", figures}}
+  return nlohmann::json{{"title", report.title},
+                        {"tasks", tasks},
+                        {"notes", report.notes},
+                        {"figures", figures}}
              .dump(2) +
          "\n";
 }

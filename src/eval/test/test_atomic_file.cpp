@@ -50,4 +50,25 @@ TEST(WriteFileAtomically, LeavesTheTargetUntouchedWhenTheRenameFails) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(ReadWholeFile, ReturnsTheBytesWrittenAndNamesAMissingFile) {
+  const auto dir = fresh_directory("read_whole");
+  const auto path = dir / "episodes.csv";
+  const std::string contents("seed,success\n1,1\n\0binary", 24);
+  eval::write_file_atomically(path, contents);
+  EXPECT_EQ(eval::read_whole_file(path), contents);
+  EXPECT_THROW(
+      {
+        try {
+          eval::read_whole_file(dir / "missing.csv");
+        } catch (const std::invalid_argument& e) {
+          EXPECT_THAT(e.what(),
+                      testing::HasSubstr("cannot read " + (dir / "missing.csv").string()));
+          throw;
+        }
+      },
+      std::invalid_argument);
+  EXPECT_THROW(eval::read_whole_file(dir), std::invalid_argument);  // a directory
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace

@@ -1,9 +1,10 @@
 #pragma once
 // The distill_pipeline command line:
-//   distill_pipeline                                   quick preset on Feeding into
-//   runs/quick-feeding distill_pipeline run --task T --preset P --out DIR [--seed S] [--overwrite]
-//   [--config FILE] distill_pipeline report DIR                        rewrite and print
-//   DIR/eval/report.md
+// - no arguments: the quick preset on Feeding into runs/quick-feeding;
+// - run --task T --preset P [--out DIR] [--seed S] [--config FILE] [--reuse RUN] [--overwrite];
+// - report DIR: rewrite and print DIR/eval/report.md;
+// - compare RUN_A RUN_B [--policy NAME]... [--json]: the same policies of two runs, paired on
+//   their shared evaluation seeds.
 // Bad input prints "error: ..." to stderr and returns 2; a failed stage returns 1.
 #include <filesystem>
 #include <ostream>

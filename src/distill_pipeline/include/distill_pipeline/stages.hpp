@@ -1,5 +1,6 @@
 #pragma once
 // The stages of the pipeline and the files they write, relative to the run directory.
+#include <filesystem>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -52,6 +53,10 @@ std::vector<std::string> run_bc_stage(const StageContext& context);
 std::vector<std::string> run_ddpm_stage(const StageContext& context);
 std::vector<std::string> run_eval_stage(const StageContext& context);
 std::vector<std::string> run_report_stage(const StageContext& context);
+
+/// Opens a run directory whose eval stage finished (for the report and comparisons); throws
+/// std::invalid_argument naming the directory otherwise.
+RunDirectory open_evaluated_run(const std::filesystem::path& root);
 
 /// env_args of the datasets: {"env_name", "type", "env_kwargs"} as robomimic stores them.
 std::string env_args_json(const PipelineConfig& config);
