@@ -89,6 +89,7 @@ if(BUILD_TESTING)
     test/test_render_app.cpp
     test/test_renderer.cpp
     test/test_report.cpp
+    test/test_sim_environment.cpp
     test/test_svg_plot.cpp
     test/test_wilson_interval.cpp
   )

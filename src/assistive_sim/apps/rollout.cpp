@@ -122,14 +122,19 @@ int main(int argc, char** argv) {
         max_force = std::max(max_force, result.info.force_on_human);
         ++steps;
       } while (!result.terminated && !result.truncated);
+      std::string counters;
+      for (const TaskCounter& counter : result.info.counters) {
+        char field[96];
+        std::snprintf(field, sizeof field, "\"%s\": %.6g, ", counter.name, counter.value);
+        counters += field;
+      }
       std::printf(
           "{\"task\": \"%s\", \"policy\": \"%s\", \"episode\": %d, \"seed\": %llu, \"return\": "
-          "%.6f, \"steps\": %d, \"success\": %s, \"food_in_mouth\": %d, \"food_spilled\": %d, "
-          "\"max_force_on_human\": %.6f, \"terminated\": %s, \"truncated\": %s}\n",
+          "%.6f, \"steps\": %d, \"success\": %s, %s\"max_force_on_human\": %.6f, "
+          "\"terminated\": %s, \"truncated\": %s}\n",
           o.task.c_str(), o.policy.c_str(), e, static_cast<unsigned long long>(seed),
-          episode_return, steps, result.info.success ? "true" : "false", result.info.food_in_mouth,
-          result.info.food_spilled, max_force, result.terminated ? "true" : "false",
-          result.truncated ? "true" : "false");
+          episode_return, steps, result.info.success ? "true" : "false", counters.c_str(),
+          max_force, result.terminated ? "true" : "false", result.truncated ? "true" : "false");
       std::fflush(stdout);
     }
   } catch (const std::exception& error) {

@@ -389,8 +389,7 @@ double ArmManipulationTask::step(const Eigen::VectorXd& action, Eigen::VectorXd&
       {"preference_high_pressure", -c.preferences.high_pressures_weight * kTools * pressure});
   double reward = 0.0;
   for (const RewardTerm& t : info.reward_terms) reward += t.value;
-  info.food_in_mouth = 0;
-  info.food_spilled = 0;
+  info.counters.assign({{"best_score", best_score_}});
   info.force_on_human = force_on_human_;
   info.success = best_score_ >= c.task_success_threshold;
   observe(observation);

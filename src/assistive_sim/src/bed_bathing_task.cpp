@@ -412,8 +412,8 @@ double BedBathingTask::step(const Eigen::VectorXd& action, Eigen::VectorXd& obse
   bed_bathing_reward_terms(c, measures, info.reward_terms);
   double reward = 0.0;
   for (const RewardTerm& t : info.reward_terms) reward += t.value;
-  info.food_in_mouth = 0;
-  info.food_spilled = 0;
+  info.counters.assign({{"targets_cleaned", static_cast<double>(cleaned_count_)},
+                        {"targets", static_cast<double>(targets_.size())}});
   info.force_on_human = measures.robot_force + measures.tool_force;
   info.success = cleaned_count_ >= c.success_count(static_cast<int>(targets_.size()));
   observe(observation);

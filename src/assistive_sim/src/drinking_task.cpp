@@ -272,10 +272,11 @@ double DrinkingTask::step(const Eigen::VectorXd& action, Eigen::VectorXd& observ
   append_human_preference_terms(c.preferences, preference, info.reward_terms);
   double reward = 0.0;
   for (const RewardTerm& t : info.reward_terms) reward += t.value;
-  info.food_in_mouth = scene_->water->at_target();
-  info.food_spilled = scene_->water->spilled();
+  const int in_mouth = scene_->water->at_target();
+  info.counters.assign({{"water_in_mouth", static_cast<double>(in_mouth)},
+                        {"water_spilled", static_cast<double>(scene_->water->spilled())}});
   info.force_on_human = preference.nontarget_force;
-  info.success = info.food_in_mouth >= c.success_count();
+  info.success = in_mouth >= c.success_count();
   observe(observation);
   return reward;
 }

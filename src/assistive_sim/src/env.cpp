@@ -4,11 +4,24 @@
 
 namespace assistive_sim {
 
-double StepInfo::term(const std::string& name) const {
-  for (const RewardTerm& t : reward_terms) {
-    if (name == t.name) return t.value;
+namespace {
+
+template <typename Named>
+double value_named(const std::vector<Named>& entries, const std::string& name, const char* what) {
+  for (const Named& entry : entries) {
+    if (name == entry.name) return entry.value;
   }
-  throw std::invalid_argument("StepInfo: no reward term named '" + name + "'");
+  throw std::invalid_argument(std::string("StepInfo: no ") + what + " named '" + name + "'");
+}
+
+}  // namespace
+
+double StepInfo::term(const std::string& name) const {
+  return value_named(reward_terms, name, "reward term");
+}
+
+double StepInfo::counter(const std::string& name) const {
+  return value_named(counters, name, "counter");
 }
 
 Env::Env(std::unique_ptr<Task> task, const EnvConfig& config)

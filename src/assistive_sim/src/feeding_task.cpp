@@ -274,10 +274,11 @@ double FeedingTask::step(const Eigen::VectorXd& action, Eigen::VectorXd& observa
   append_human_preference_terms(c.preferences, preference, info.reward_terms);
   double reward = 0.0;
   for (const RewardTerm& t : info.reward_terms) reward += t.value;
-  info.food_in_mouth = scene_->food->at_target();
-  info.food_spilled = scene_->food->spilled();
+  const int in_mouth = scene_->food->at_target();
+  info.counters.assign({{"food_in_mouth", static_cast<double>(in_mouth)},
+                        {"food_spilled", static_cast<double>(scene_->food->spilled())}});
   info.force_on_human = preference.nontarget_force;
-  info.success = info.food_in_mouth >= c.success_count();
+  info.success = in_mouth >= c.success_count();
   observe(observation);
   return reward;
 }

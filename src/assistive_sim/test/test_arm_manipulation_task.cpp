@@ -90,6 +90,9 @@ TEST_F(ArmManipulationTaskTest, RewardIsTheSumOfItsTermsAndMatchesHandComputedTe
   EXPECT_EQ(info.term("preference_food_velocity"), 0.0);
   EXPECT_EQ(info.force_on_human, obs[O::kForceOnHuman]);
   EXPECT_GE(task.best_score(), score);
+  ASSERT_EQ(info.counters.size(), 1u);
+  EXPECT_EQ(info.counter("best_score"), task.best_score());  // what the reports count
+  EXPECT_THROW(info.counter("food_spilled"), std::invalid_argument);
 }
 
 TEST_F(ArmManipulationTaskTest, SuccessFiresExactlyAtTheThreshold) {

@@ -306,6 +306,9 @@ TEST_F(BedBathingTaskTest, SuccessExactlyAtThirtyPercentOfTheTargets) {
   EXPECT_EQ(task.wipe({task.targets()[0]}), 0);
   task.step(zero, obs, info);
   EXPECT_EQ(task.cleaned_count(), needed - 1);
+  EXPECT_EQ(info.counter("targets_cleaned"), needed - 1);  // what the reports count
+  EXPECT_EQ(info.counter("targets"), static_cast<double>(task.targets().size()));
+  EXPECT_EQ(info.counters.size(), 2u);
   EXPECT_FALSE(info.success);
   EXPECT_EQ(task.wipe({task.targets()[needed - 1]}), 1);
   const double reward = task.step(zero, obs, info);

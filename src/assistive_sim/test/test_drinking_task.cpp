@@ -153,14 +153,14 @@ TEST_F(DrinkingTaskTest, WaterAtTheMouthIsDrunkAndSuccessNeedsExactlyFortyEight)
   for (int i = 0; i < 47; ++i) {
     task.place_water(i, drop);
     task.step(Eigen::VectorXd::Zero(7), obs, info);
-    ASSERT_EQ(info.food_in_mouth, i + 1);
+    ASSERT_EQ(info.counter("water_in_mouth"), i + 1);
     EXPECT_NEAR(info.term("water"), 10.0, 1e-9);
     EXPECT_LT(info.term("preference_food_velocity"), 0.0);  // it arrives moving
   }
   EXPECT_FALSE(info.success);
   task.place_water(47, drop);
   task.step(Eigen::VectorXd::Zero(7), obs, info);
-  EXPECT_EQ(info.food_in_mouth, 48);
+  EXPECT_EQ(info.counter("water_in_mouth"), 48);
   EXPECT_TRUE(info.success);
   task.step(Eigen::VectorXd::Zero(7), obs, info);
   EXPECT_EQ(info.term("water"), 0.0);
@@ -178,10 +178,10 @@ TEST_F(DrinkingTaskTest, WaterFarFromTheCupIsSpilledOnceAndWaterInTheCupIsNot) {
   task.place_water(1, Eigen::Vector3d(0.6, -1.0, 0.006));
   StepInfo info;
   task.step(Eigen::VectorXd::Zero(7), obs, info);
-  EXPECT_EQ(info.food_spilled, 2);
+  EXPECT_EQ(info.counter("water_spilled"), 2);
   EXPECT_NEAR(info.term("water"), -2.0, 1e-9);
   task.step(Eigen::VectorXd::Zero(7), obs, info);
-  EXPECT_EQ(info.food_spilled, 2);  // counted once
+  EXPECT_EQ(info.counter("water_spilled"), 2);  // counted once
   EXPECT_EQ(info.term("water"), 0.0);
   // The other 62 stay in the cup (none more spilled); the two are not in it.
   EXPECT_FALSE(task.in_cup(task.water_positions()[0]));
@@ -209,8 +209,8 @@ TEST_F(DrinkingTaskTest, WaterStaysInAStillUprightCupForTwoHundredSteps) {
   do {
     env.step(Eigen::VectorXd::Zero(7), result);
   } while (!result.truncated);
-  EXPECT_EQ(result.info.food_spilled, 0);
-  EXPECT_EQ(result.info.food_in_mouth, 0);
+  EXPECT_EQ(result.info.counter("water_spilled"), 0);
+  EXPECT_EQ(result.info.counter("water_in_mouth"), 0);
 }
 
 TEST_F(DrinkingTaskTest, TippingTheCupSpillsTheWater) {
@@ -220,8 +220,9 @@ TEST_F(DrinkingTaskTest, TippingTheCupSpillsTheWater) {
   StepInfo info;
   Eigen::VectorXd tip = Eigen::VectorXd::Zero(7);
   tip[6] = 1.0;  // joint 7 turns the cup about the forearm axis
-  for (int s = 0; s < 120 && info.food_spilled < 32; ++s) task.step(tip, obs, info);
-  EXPECT_GE(info.food_spilled, 32);
+  task.step(tip, obs, info);
+  for (int s = 1; s < 120 && info.counter("water_spilled") < 32; ++s) task.step(tip, obs, info);
+  EXPECT_GE(info.counter("water_spilled"), 32);
   EXPECT_LT(count_in_cup(task), 32);
 }
 

@@ -105,7 +105,7 @@ TEST_F(FeedingTaskTest, FoodDroppedIntoTheMouthIsEatenAndRewarded) {
   }
   StepInfo info;
   task.step(Eigen::VectorXd::Zero(7), obs, info);
-  EXPECT_EQ(info.food_in_mouth, 6);
+  EXPECT_EQ(info.counter("food_in_mouth"), 6);
   EXPECT_TRUE(info.success);
   EXPECT_GE(info.term("food"), 6 * 20.0 - 2 * 5.0);
   EXPECT_LT(info.term("preference_food_velocity"), 0.0);  // they arrive moving
@@ -118,9 +118,10 @@ TEST_F(FeedingTaskTest, TiltingTheSpoonOverSpillsTheFood) {
   StepInfo info;
   Eigen::VectorXd roll = Eigen::VectorXd::Zero(7);
   roll[6] = 1.0;  // joint 7 turns the spoon about the forearm axis
-  for (int s = 0; s < 100 && info.food_spilled < 8; ++s) task.step(roll, obs, info);
-  EXPECT_EQ(info.food_spilled, 8);
-  EXPECT_EQ(info.food_in_mouth, 0);
+  task.step(roll, obs, info);
+  for (int s = 1; s < 100 && info.counter("food_spilled") < 8; ++s) task.step(roll, obs, info);
+  EXPECT_EQ(info.counter("food_spilled"), 8);
+  EXPECT_EQ(info.counter("food_in_mouth"), 0);
 }
 
 TEST_F(FeedingTaskTest, WithZeroActionsNoFoodSpillsInTwoHundredStepsOnTenSeeds) {
@@ -135,8 +136,8 @@ TEST_F(FeedingTaskTest, WithZeroActionsNoFoodSpillsInTwoHundredStepsOnTenSeeds) 
     do {
       env.step(zero, result);
     } while (!result.truncated);
-    EXPECT_EQ(result.info.food_spilled, 0) << "seed " << seed;
-    EXPECT_EQ(result.info.food_in_mouth, 0) << "seed " << seed;
+    EXPECT_EQ(result.info.counter("food_spilled"), 0) << "seed " << seed;
+    EXPECT_EQ(result.info.counter("food_in_mouth"), 0) << "seed " << seed;
   }
 }
 

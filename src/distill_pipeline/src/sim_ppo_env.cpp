@@ -38,8 +38,9 @@ void SimPpoEnv::step(const std::vector<float>& action, ppo::StepResult& result) 
   result.info.clear();
   result.info.set("success", result_.info.success ? 1.0 : 0.0);
   result.info.set("force_on_human", result_.info.force_on_human);
-  result.info.set("food_in_mouth", result_.info.food_in_mouth);
-  result.info.set("food_spilled", result_.info.food_spilled);
+  for (const assistive_sim::TaskCounter& counter : result_.info.counters) {
+    result.info.set(counter.name, counter.value);
+  }
 }
 
 ppo::EnvFactory sim_ppo_env_factory(const std::string& task,

@@ -17,8 +17,9 @@ StepOutcome SimEnvironment::step(const Eigen::VectorXd& action) {
   outcome.truncated = result_.truncated;
   outcome.success = result_.info.success;
   outcome.force_on_human = result_.info.force_on_human;
-  outcome.task_counters["food_in_mouth"] = result_.info.food_in_mouth;
-  outcome.task_counters["food_spilled"] = result_.info.food_spilled;
+  for (const assistive_sim::TaskCounter& counter : result_.info.counters) {
+    outcome.task_counters[counter.name] = counter.value;
+  }
   return outcome;
 }
 

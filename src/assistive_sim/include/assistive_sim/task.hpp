@@ -17,15 +17,25 @@ struct RewardTerm {
   double value = 0.0;
 };
 
+/// One of a task's own counts so far this episode (e.g. food spilled), for reports.
+struct TaskCounter {
+  const char* name = "";
+  double value = 0.0;
+};
+
 /// Task measures reported with every step.
 struct StepInfo {
   bool success = false;         // the task's success predicate (monotone within an episode)
-  int food_in_mouth = 0;        // particles delivered to the mouth so far this episode
-  int food_spilled = 0;         // particles spilled so far this episode
   double force_on_human = 0.0;  // N, contact normal force of robot and tool on the human
   std::vector<RewardTerm> reward_terms;  // weighted terms of this step's reward
+  // The task's counts so far this episode, the same names every step: Feeding food_in_mouth and
+  // food_spilled (particles); Drinking water_in_mouth and water_spilled; Bed Bathing
+  // targets_cleaned and targets (all of the episode's); Arm Manipulation best_score (m, the best
+  // -|elbow - stomach| - |wrist - waist| so far; success at >= -0.7).
+  std::vector<TaskCounter> counters;
 
-  double term(const std::string& name) const;  // throws std::invalid_argument if absent
+  double term(const std::string& name) const;     // throws std::invalid_argument if absent
+  double counter(const std::string& name) const;  // throws std::invalid_argument if absent
 };
 
 class Task {

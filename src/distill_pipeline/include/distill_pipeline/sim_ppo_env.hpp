@@ -1,6 +1,7 @@
 #pragma once
 // Adapter: an assistive_sim task as a ppo::Env. Info carries "success" (0/1, feeds PPO's success
-// statistics and the trajectory hook), "force_on_human", "food_in_mouth" and "food_spilled".
+// statistics and the trajectory hook), "force_on_human" and the task's counters
+// (assistive_sim::StepInfo::counters, e.g. "food_spilled").
 #include <string>
 
 #include "assistive_sim/env.hpp"

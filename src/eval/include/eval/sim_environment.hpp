@@ -1,6 +1,6 @@
 #pragma once
 // assistive_sim's gym-like Env seen as an eval::Environment: the success predicate, the force on
-// the human and the task's particle counters become the episode's risk measures.
+// the human and the task's counters (food spilled, targets cleaned) become the episode's measures.
 #include "assistive_sim/env.hpp"
 #include "eval/environment.hpp"
 
@@ -11,7 +11,7 @@ class SimEnvironment : public Environment {
   explicit SimEnvironment(assistive_sim::Env env);
 
   Eigen::VectorXd reset(std::uint64_t seed) override;
-  /// Reports task_counters food_in_mouth and food_spilled.
+  /// Reports the task's counters (assistive_sim::StepInfo::counters) as task_counters.
   StepOutcome step(const Eigen::VectorXd& action) override;
   /// The task's scene (assistive_sim::Task::scene_view).
   assistive_sim::SceneView scene_view() const override { return env_.task().scene_view(); }
