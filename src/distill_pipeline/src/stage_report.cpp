@@ -153,7 +153,13 @@ std::vector<std::string> write_report_files(const RunDirectory& run, const Pipel
       {policy_names::kPpoStochastic, policy_names::kDiffusion},
       {policy_names::kPpoDeterministic, policy_names::kDiffusion}};
   const bool has_bc = config.bc.has_value();  // then the eval stage ran MLP BC
-  if (has_bc) pairs.push_back({policy_names::kMlpBc, policy_names::kDiffusion});
+  if (has_bc) {
+    // Diffusion against the baseline, and the baseline against PPO: is distilling the successes
+    // with a plain regression already enough to beat the policy they came from?
+    pairs.push_back({policy_names::kMlpBc, policy_names::kDiffusion});
+    pairs.push_back({policy_names::kPpoStochastic, policy_names::kMlpBc});
+    pairs.push_back({policy_names::kPpoDeterministic, policy_names::kMlpBc});
+  }
   eval::TaskResult task =
       eval::task_result(display_name(config.task), evaluation, pairs, bootstrap);
   task.reference = paper_figures(config.task);

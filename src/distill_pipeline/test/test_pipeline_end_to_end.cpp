@@ -76,7 +76,10 @@ TEST(PipelineEndToEnd, TinyPresetRunsEveryStageAndLeavesReportAndDatasets) {
   }
   EXPECT_THAT(read_file(out / files::kReportMarkdown), testing::HasSubstr("| Feeding |"));
   EXPECT_THAT(read_file(out / files::kReportMarkdown),
-              testing::HasSubstr("McNemar p (MLP BC vs Diffusion)"));
+              testing::AllOf(testing::HasSubstr("McNemar p (MLP BC vs Diffusion)"),
+                             testing::HasSubstr("McNemar p (PPO stochastic vs MLP BC)"),
+                             testing::HasSubstr("McNemar p (PPO deterministic vs MLP BC)")));
+  EXPECT_EQ(report.at("tasks").at(0).at("comparisons").size(), 5u);
 
   // The eval stage recorded a success or a failure of every policy, replayed exactly from their
   // seeds, and the report shows a contact sheet of each with six keyframes.
