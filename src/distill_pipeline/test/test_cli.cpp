@@ -112,8 +112,8 @@ TEST(Cli, RefusesARunDirectoryOfAnotherConfigAndLeavesItIntact) {
 // A run directory whose eval stage finished with `successes` of "Diffusion" and "PPO
 // stochastic" on seeds 100..109 ('1' a success), written as the eval stage writes it.
 void write_evaluated_run(const std::filesystem::path& root, const std::string& diffusion,
-                         const std::string& ppo) {
-  distill_pipeline::RunDirectory run(root, "task: feeding\n", false);
+                         const std::string& ppo, const std::string& task = "feeding") {
+  distill_pipeline::RunDirectory run(root, "task: " + task + "\n", false);
   eval::EvalReport report;
   report.seeds = eval::consecutive_seeds(100, 10);
   report.policy_names = {"PPO stochastic", "Diffusion"};
@@ -151,11 +151,16 @@ TEST(Cli, ComparePairsTwoRunsOnTheirSharedSeeds) {
   EXPECT_EQ(json.at("policies").at(0).at("policy"), "Diffusion");
   EXPECT_EQ(json.at("policies").at(0).at("second_only_successes"), 8);
 
+  const std::string other_task = (dir / "bed_bathing").string();
+  write_evaluated_run(other_task, "0011111111", "1111100000", "bed_bathing");
   const std::string unevaluated = (dir / "unevaluated").string();
   distill_pipeline::RunDirectory(unevaluated, "task: feeding\n", false);
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
       {{"compare", first, second, "--policy", "MLP BC"},
        "error: " + first + ": no policy \"MLP BC\" (it has PPO stochastic, Diffusion)"},
+      {{"compare", first, other_task},
+       "error: " + first + " is a feeding run and " + other_task +
+           " a bed_bathing run: only runs of one task can be paired"},
       {{"compare", first, unevaluated},
        "error: run directory " + unevaluated + " has no finished eval stage"},
       {{"compare", first, (dir / "missing").string()}, "has no config.yaml"},

@@ -54,7 +54,7 @@ void write_report(const std::filesystem::path& run_root, std::ostream* log);
 /// The same policies of two runs whose eval stage finished (a run and its ablation), paired on
 /// the evaluation seeds both ran, from their eval/episodes.csv; `policies` empty compares every
 /// policy both have. Throws std::invalid_argument naming the run or file at fault (no finished
-/// eval stage, a malformed file, a policy one run lacks, no shared seed).
+/// eval stage, a malformed file, runs of two tasks, a policy one run lacks, no shared seed).
 eval::EvaluationComparison compare_runs(const std::filesystem::path& first_run,
                                         const std::filesystem::path& second_run,
                                         const std::vector<std::string>& policies);
