@@ -118,14 +118,9 @@ std::string comparison_markdown(const EvaluationComparison& comparison) {
 
   std::set<std::string> counters;
   for (const PolicyChange& change : comparison.policies) {
-    for (const PolicySummary* s : {&change.first, &change.second}) {
-      for (const auto& [counter, value] : s->mean_task_counters) counters.insert(counter);
-    }
+    markdown::add_counter_names(change.first, counters);
+    markdown::add_counter_names(change.second, counters);
   }
-  const auto counter = [](const PolicySummary& s, const std::string& name) {
-    const auto found = s.mean_task_counters.find(name);
-    return found == s.mean_task_counters.end() ? std::string("-") : format("%.2f", found->second);
-  };
   md << "\nRisk, first -> second (means per episode):\n\n| Policy | mean force on human (N) | "
         "max force on human (N) | steps above force limit |";
   for (const std::string& name : counters) md << ' ' << name << " |";
@@ -142,7 +137,8 @@ std::string comparison_markdown(const EvaluationComparison& comparison) {
        << format("%.2f", a.mean_steps_force_above_limit) << " -> "
        << format("%.2f", b.mean_steps_force_above_limit) << " |";
     for (const std::string& name : counters) {
-      md << ' ' << counter(a, name) << " -> " << counter(b, name) << " |";
+      md << ' ' << markdown::mean_counter(a, name) << " -> " << markdown::mean_counter(b, name)
+         << " |";
     }
     md << '\n';
   }

@@ -61,9 +61,7 @@ std::string report_markdown(const Report& report) {
     md << "\n\n";
 
     std::set<std::string> counters;
-    for (const PolicySummary& policy : task.policies) {
-      for (const auto& [counter, value] : policy.mean_task_counters) counters.insert(counter);
-    }
+    for (const PolicySummary& policy : task.policies) markdown::add_counter_names(policy, counters);
     md << "| Policy | mean return [95 % bootstrap] | mean length | steps to success | "
           "max force on human (N) | mean force (N) | steps above force limit |";
     for (const std::string& counter : counters) md << ' ' << counter << " |";
@@ -79,9 +77,7 @@ std::string report_markdown(const Report& report) {
          << format("%.2f", p.mean_force_on_human) << " | "
          << format("%.2f", p.mean_steps_force_above_limit) << " |";
       for (const std::string& counter : counters) {
-        const auto found = p.mean_task_counters.find(counter);
-        md << ' ' << (found == p.mean_task_counters.end() ? "-" : format("%.2f", found->second))
-           << " |";
+        md << ' ' << markdown::mean_counter(p, counter) << " |";
       }
       md << '\n';
     }
