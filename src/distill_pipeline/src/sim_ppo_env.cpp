@@ -37,7 +37,6 @@ void SimPpoEnv::step(const std::vector<float>& action, ppo::StepResult& result) 
   result.truncated = result_.truncated;
   result.info.clear();
   result.info.set("success", result_.info.success ? 1.0 : 0.0);
-  result.info.set("force_on_human", result_.info.force_on_human);
   for (const assistive_sim::TaskCounter& counter : result_.info.counters) {
     result.info.set(counter.name, counter.value);
   }

@@ -100,7 +100,8 @@ std::vector<std::string> run_ppo_stage(const StageContext& context) {
     publish(checkpoint, [&](const std::string& path) { trainer.save_checkpoint(path); });
     progress.update(stats.env_steps, "return " + format_number(stats.mean_return, "%.2f") +
                                          " | success " + format_number(stats.success_rate, "%.2f") +
-                                         " | kept successes " + std::to_string(successes.size()));
+                                         " | kept successes " + std::to_string(successes.size()) +
+                                         ppo::episode_end_summary(stats));
     if (stats.iteration == context.request.interrupt_ppo_after_update) {
       throw Interrupted("ppo: interrupted after update " + std::to_string(stats.iteration));
     }

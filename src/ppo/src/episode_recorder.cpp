@@ -38,6 +38,7 @@ void EpisodeRecorder::record(const std::vector<float>& applied_action, const Ste
     const auto success = result.info.get("success");
     trajectory_.has_success = success.has_value();
     trajectory_.success = success.has_value() && *success != 0.0;
+    trajectory_.final_info = result.info.entries();
   }
 }
 

@@ -34,6 +34,7 @@ void PointReach::step(const std::vector<float>& action, StepResult& result) {
   result.terminated = success;
   result.truncated = !success && steps_ >= max_episode_steps_;
   result.info.set("success", success ? 1.0 : 0.0);
+  result.info.set("distance", distance);
 }
 
 void PointReach::observe(std::vector<float>& observation) const {

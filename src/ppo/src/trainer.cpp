@@ -211,7 +211,30 @@ void Trainer::train_until(std::int64_t until_iteration) {
     stats.explained_variance = explained_variance(buffer_.values, buffer_.returns);
     stats.steps_per_second = seconds > 0.0 ? session_steps_ / seconds : 0.0;
     stats.epochs_run = epochs_run;
+    stats.episode_end_info = std::move(tally.end_info);
+    for (EpisodeEndInfo& info : stats.episode_end_info) info.mean /= info.episodes;
     if (update_callback_) update_callback_(stats);
+  }
+}
+
+void Trainer::EpisodeTally::add(const Trajectory& episode) {
+  ++count;
+  return_sum += episode.episode_return;
+  length_sum += static_cast<double>(episode.length());
+  if (episode.has_success) {
+    ++with_success;
+    successes += episode.success ? 1 : 0;
+  }
+  for (const auto& [key, value] : episode.final_info) {
+    if (key == "success") continue;
+    auto info = std::find_if(end_info.begin(), end_info.end(),
+                             [&key = key](const EpisodeEndInfo& i) { return i.key == key; });
+    if (info == end_info.end()) {
+      info = end_info.insert(end_info.end(), EpisodeEndInfo{key, 0, 0.0, value});
+    }
+    ++info->episodes;
+    info->mean += value;
+    info->max = std::max(info->max, value);
   }
 }
 
@@ -270,15 +293,7 @@ void Trainer::collect_rollout(nn_core::Generator& generator, EpisodeTally& tally
           nn_core::Shape({1, static_cast<std::int64_t>(obs_dim)}), final_obs));
       buffer_.next_values[row + e] = v.item();
     }
-    for (const Trajectory& episode : envs_.finished_episodes()) {
-      ++tally.count;
-      tally.return_sum += episode.episode_return;
-      tally.length_sum += static_cast<double>(episode.length());
-      if (episode.has_success) {
-        ++tally.with_success;
-        tally.successes += episode.success ? 1 : 0;
-      }
-    }
+    for (const Trajectory& episode : envs_.finished_episodes()) tally.add(episode);
   }
   // Bootstrap the last step from the observation the rollout ends on.
   const nn_core::Tensor last_value =

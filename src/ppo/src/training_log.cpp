@@ -30,6 +30,17 @@ std::vector<std::pair<const char*, double>> columns(const UpdateStats& s) {
           {"epochs_run", static_cast<double>(s.epochs_run)}};
 }
 
+// A JSON string; info keys are identifiers set by env code, so only quotes and backslashes
+// need escaping.
+std::string quoted(const std::string& text) {
+  std::string json = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') json += '\\';
+    json += c;
+  }
+  return json + "\"";
+}
+
 std::string number(double value, const char* if_nan) {
   if (std::isnan(value)) return if_nan;
   std::ostringstream out;
@@ -79,9 +90,30 @@ std::string to_json(const UpdateStats& stats) {
   std::string json = "{";
   for (const auto& column : columns(stats)) {
     if (json.size() > 1) json += ",";
-    json += "\"" + std::string(column.first) + "\":" + number(column.second, "null");
+    json += quoted(column.first) + ":" + number(column.second, "null");
+  }
+  if (!stats.episode_end_info.empty()) {
+    json += ",\"episode_end_info\":{";
+    for (const EpisodeEndInfo& info : stats.episode_end_info) {
+      if (json.back() != '{') json += ",";
+      json += quoted(info.key) + ":{\"episodes\":" + std::to_string(info.episodes) +
+              ",\"mean\":" + number(info.mean, "null") + ",\"max\":" + number(info.max, "null") +
+              "}";
+    }
+    json += "}";
   }
   return json + "}";
+}
+
+std::string episode_end_summary(const UpdateStats& stats) {
+  std::string summary;
+  for (const EpisodeEndInfo& info : stats.episode_end_info) {
+    char text[160];
+    std::snprintf(text, sizeof text, " | %s %.3g (max %.3g)", info.key.c_str(), info.mean,
+                  info.max);
+    summary += text;
+  }
+  return summary;
 }
 
 std::string progress_line(const UpdateStats& s, std::int64_t num_iterations) {
@@ -100,7 +132,7 @@ std::string progress_line(const UpdateStats& s, std::int64_t num_iterations) {
                 fixed(s.mean_length, "%.1f").c_str(),
                 fixed(100.0 * s.success_rate, "%.0f%%").c_str(), s.approx_kl, s.clip_fraction,
                 s.explained_variance, s.steps_per_second);
-  return line;
+  return line + episode_end_summary(s);
 }
 
 }  // namespace ppo

@@ -37,4 +37,5 @@ TEST(PointReach, StandingStillTruncatesWithoutSuccess) {
   EXPECT_FALSE(result.terminated);
   EXPECT_EQ(result.info.get("success").value(), 0.0);
   EXPECT_NEAR(result.reward, -std::hypot(obs[2], obs[3]), 1e-6);
+  EXPECT_NEAR(result.info.get("distance").value(), std::hypot(obs[2], obs[3]), 1e-6);
 }

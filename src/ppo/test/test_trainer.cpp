@@ -1,6 +1,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -153,6 +154,39 @@ TEST(Trainer, LearnsPointReach) {
             << after.mean_return() << ", " << seconds << " s\n";
   EXPECT_LT(before, 0.5);
   EXPECT_GE(after.success_rate(), 0.95);
+}
+
+TEST(Trainer, UpdateStatsSummariseTheInfoOfTheEpisodesLastSteps) {
+  ppo::Config config = tiny_config();
+  config.env = "point_reach";  // 50-step episodes that report "distance" besides "success"
+  ppo::Trainer trainer(config, ppo::bundled_env_factory(config.env));
+  std::vector<double> distances;  // of the episodes finished since the last update
+  std::int64_t updates_with_episodes = 0;
+  trainer.set_trajectory_hook([&](const ppo::Trajectory& t) {
+    ASSERT_EQ(t.final_info.size(), 2u);
+    EXPECT_EQ(t.final_info[0].first, "success");
+    EXPECT_EQ(t.final_info[1].first, "distance");
+    distances.push_back(t.final_info[1].second);
+  });
+  trainer.set_update_callback([&](const ppo::UpdateStats& s) {
+    if (distances.empty()) {
+      EXPECT_TRUE(s.episode_end_info.empty());
+      return;
+    }
+    ++updates_with_episodes;
+    ASSERT_EQ(s.episode_end_info.size(), 1u) << "success is summarised by success_rate alone";
+    const ppo::EpisodeEndInfo& info = s.episode_end_info[0];
+    EXPECT_EQ(info.key, "distance");
+    EXPECT_EQ(info.episodes, s.episodes_in_update);
+    EXPECT_EQ(info.episodes, static_cast<std::int64_t>(distances.size()));
+    double sum = 0.0;
+    for (const double d : distances) sum += d;
+    EXPECT_DOUBLE_EQ(info.mean, sum / static_cast<double>(distances.size()));
+    EXPECT_EQ(info.max, *std::max_element(distances.begin(), distances.end()));
+    distances.clear();
+  });
+  trainer.train();
+  EXPECT_GT(updates_with_episodes, 0);
 }
 
 TEST(Trainer, KlEarlyStopCutsTheEpochs) {

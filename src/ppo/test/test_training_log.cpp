@@ -56,6 +56,20 @@ TEST(TrainingLog, ProgressLineShowsDashForMissingValues) {
   EXPECT_THAT(line, testing::HasSubstr("success 25%"));
 }
 
+TEST(TrainingLog, EpisodeEndInfoFollowsInJsonAndOnTheProgressLine) {
+  ppo::UpdateStats stats;
+  stats.iteration = 5;
+  EXPECT_EQ(ppo::to_json(stats).find("episode_end_info"), std::string::npos);
+  EXPECT_EQ(ppo::episode_end_summary(stats), "");
+  stats.episode_end_info = {{"water_in_mouth", 3, 12.5, 40.0}, {"water_spilled", 3, 2.0, 6.0}};
+  EXPECT_THAT(ppo::to_json(stats),
+              testing::EndsWith(",\"episode_end_info\":{\"water_in_mouth\":{\"episodes\":3,"
+                                "\"mean\":12.5,\"max\":40},\"water_spilled\":{\"episodes\":3,"
+                                "\"mean\":2,\"max\":6}}}"));
+  EXPECT_THAT(ppo::progress_line(stats, 10),
+              testing::EndsWith(" | water_in_mouth 12.5 (max 40) | water_spilled 2 (max 6)"));
+}
+
 TEST(TrainingLog, UnopenableFileIsReportedWithItsPath) {
   EXPECT_THAT([] { ppo::TrainingLog("/nonexistent/dir/log.csv", ""); },
               testing::ThrowsMessage<std::invalid_argument>(

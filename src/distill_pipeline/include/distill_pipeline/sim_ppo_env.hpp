@@ -1,7 +1,8 @@
 #pragma once
 // Adapter: an assistive_sim task as a ppo::Env. Info carries "success" (0/1, feeds PPO's success
-// statistics and the trajectory hook), "force_on_human" and the task's counters
-// (assistive_sim::StepInfo::counters, e.g. "food_spilled").
+// statistics and the trajectory hook) and the task's counters (assistive_sim::StepInfo::counters,
+// e.g. "water_in_mouth"), whose values at the episodes' ends PPO's training log summarises. The
+// force on the person is a per-step measure and stays with the eval stage, which has every step.
 #include <string>
 
 #include "assistive_sim/env.hpp"

@@ -7,7 +7,8 @@ namespace ppo {
 
 /// Observation [px, py, gx - px, gy - py]; action: a velocity in [-1, 1]^2 applied for one step
 /// of kStepSize; reward -|goal - position| per step; terminates with success (info "success" 1)
-/// within kGoalRadius of the goal, truncates after max_episode_steps (success 0).
+/// within kGoalRadius of the goal, truncates after max_episode_steps (success 0). Info "distance"
+/// is the distance to the goal after the step.
 class PointReach final : public Env {
  public:
   static constexpr double kArenaHalfWidth = 1.0;  // start and goal drawn in [-1, 1]^2

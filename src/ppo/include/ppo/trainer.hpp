@@ -67,6 +67,9 @@ class Trainer {
     double length_sum = 0.0;
     std::int64_t with_success = 0;
     std::int64_t successes = 0;
+    std::vector<EpisodeEndInfo> end_info;  // mean holds the sum until the update is recorded
+
+    void add(const Trajectory& episode);
   };
 
   void start();

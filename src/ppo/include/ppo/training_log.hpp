@@ -25,10 +25,17 @@ class TrainingLog {
   std::ofstream jsonl_;
 };
 
-/// One line: "iter 12/75 | steps 49152 | return -612.3 | len 200 | success - | kl 0.0123 | 81k sps"
+/// One line: "iter 12/75 | steps 49152 | return -612.3 | len 200 | success - | kl 0.0123 | 81k
+/// sps", then the episode_end_summary.
 std::string progress_line(const UpdateStats& stats, std::int64_t num_iterations);
 
-/// The stats as one JSON object (no trailing newline); NaN becomes null.
+/// " | distance 0.12 (max 0.9)" per episode-end info value: its mean and maximum over the episodes
+/// of the update; empty when the env reported none.
+std::string episode_end_summary(const UpdateStats& stats);
+
+/// The stats as one JSON object (no trailing newline); NaN becomes null. The episode-end info
+/// values follow as "episode_end_info": {key: {"episodes", "mean", "max"}}; the CSV keeps to the
+/// fixed columns.
 std::string to_json(const UpdateStats& stats);
 
 }  // namespace ppo

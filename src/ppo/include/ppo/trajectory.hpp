@@ -2,6 +2,8 @@
 // One finished episode as seen by the trajectory hook, during training and evaluation.
 #include <cstdint>
 #include <functional>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace ppo {
@@ -21,6 +23,7 @@ struct Trajectory {
   bool has_success = false;     // the env reported a "success" info value
   bool success = false;         // "success" info of the last step was nonzero
   double episode_return = 0.0;  // sum of the raw rewards, accumulated in double
+  std::vector<std::pair<std::string, double>> final_info;  // the info of the last step
 
   std::size_t length() const { return rewards.size(); }
 };

@@ -1,8 +1,19 @@
 #pragma once
 // What one PPO update reports: the row of the training log.
 #include <cstdint>
+#include <string>
+#include <vector>
 
 namespace ppo {
+
+/// One info value of the env (e.g. a task's count of delivered items), as the last steps of the
+/// episodes that finished during an update reported it.
+struct EpisodeEndInfo {
+  std::string key;
+  std::int64_t episodes = 0;  // episodes whose last step reported the key
+  double mean = 0.0;          // over those episodes
+  double max = 0.0;
+};
 
 struct UpdateStats {
   std::int64_t iteration = 0;           // 1-based update index
@@ -21,6 +32,7 @@ struct UpdateStats {
   double explained_variance = 0.0;  // 1 - Var(returns - values) / Var(returns)
   double steps_per_second = 0.0;    // env steps per wall second since training started
   std::int64_t epochs_run = 0;      // fewer than update_epochs when the KL early stop fired
+  std::vector<EpisodeEndInfo> episode_end_info;  // every info key but "success", first seen first
 };
 
 }  // namespace ppo
