@@ -25,6 +25,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
 endif()
 
 add_library(assistive_sim
+  src/action_noise.cpp
   src/arm_manipulation_task.cpp
   src/base_placement.cpp
   src/bed_bathing_task.cpp
@@ -99,6 +100,7 @@ if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_executable(test_assistive_sim
+    test/test_action_noise.cpp
     test/test_arm_manipulation_task.cpp
     test/test_base_placement.cpp
     test/test_bed_bathing_task.cpp

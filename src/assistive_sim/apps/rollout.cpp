@@ -1,5 +1,6 @@
-// assistive_sim_rollout: runs episodes of a task with a zero, random or scripted policy and
-// prints one JSON line per episode.
+// assistive_sim_rollout: runs episodes of a task with a zero, random or scripted policy, with
+// Gaussian noise on its actions if asked, and prints one JSON line per episode.
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -8,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "assistive_sim/action_noise.hpp"
 #include "assistive_sim/env.hpp"
 #include "assistive_sim/scripted_controller.hpp"
 #include "assistive_sim/task_registry.hpp"
@@ -20,6 +22,7 @@ struct Options {
   int episodes = 1;
   std::uint64_t seed = 1001;
   bool terminate_on_success = true;
+  double action_noise = 0.0;
 };
 
 long parse_integer(const std::string& flag, const std::string& text) {
@@ -49,6 +52,7 @@ Options parse(int argc, char** argv) {
       std::cout << "usage: assistive_sim_rollout [--task " << Options().task
                 << "] [--policy zero|random|scripted]\n"
                    "       [--episodes N] [--seed S] [--no-terminate-on-success]\n"
+                   "       [--action-noise SIGMA]  (adds N(0, SIGMA^2) to each action component)\n"
                    "--task: "
                 << joined(assistive_sim::registered_tasks())
                 << "\n--policy scripted: " << joined(assistive_sim::scripted_tasks()) << "\n";
@@ -76,6 +80,17 @@ Options parse(int argc, char** argv) {
       const long s = parse_integer(flag, value);
       if (s < 0) throw std::invalid_argument("--seed must be >= 0 (got " + value + ")");
       o.seed = static_cast<std::uint64_t>(s);
+    } else if (flag == "--action-noise") {
+      std::size_t used = 0;
+      try {
+        o.action_noise = std::stod(value, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != value.size() || !(o.action_noise >= 0.0) || !std::isfinite(o.action_noise)) {
+        throw std::invalid_argument("--action-noise must be a finite number >= 0 (got '" + value +
+                                    "')");
+      }
     } else {
       throw std::invalid_argument("unknown flag '" + flag + "' (see --help)");
     }
@@ -105,6 +120,7 @@ int main(int argc, char** argv) {
       const std::uint64_t seed = o.seed + static_cast<std::uint64_t>(e);
       std::mt19937_64 policy_rng(seed ^ 0x9e3779b97f4a7c15ULL);
       std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+      ActionNoise noise(o.action_noise, seed ^ 0x5851f42d4c957f2dULL);
       Eigen::VectorXd observation = env->reset(seed);
       if (scripted) scripted->reset();
       Eigen::VectorXd action = Eigen::VectorXd::Zero(env->action_size());
@@ -116,7 +132,9 @@ int main(int argc, char** argv) {
         } else if (scripted) {
           action = scripted->act(observation);
         }
-        env->step(action, result);
+        Eigen::VectorXd applied = action;
+        noise.perturb(applied);
+        env->step(applied, result);
         observation = result.observation;
         episode_return += result.reward;
         max_force = std::max(max_force, result.info.force_on_human);
@@ -129,12 +147,13 @@ int main(int argc, char** argv) {
         counters += field;
       }
       std::printf(
-          "{\"task\": \"%s\", \"policy\": \"%s\", \"episode\": %d, \"seed\": %llu, \"return\": "
-          "%.6f, \"steps\": %d, \"success\": %s, %s\"max_force_on_human\": %.6f, "
-          "\"terminated\": %s, \"truncated\": %s}\n",
-          o.task.c_str(), o.policy.c_str(), e, static_cast<unsigned long long>(seed),
-          episode_return, steps, result.info.success ? "true" : "false", counters.c_str(),
-          max_force, result.terminated ? "true" : "false", result.truncated ? "true" : "false");
+          "{\"task\": \"%s\", \"policy\": \"%s\", \"action_noise\": %g, \"episode\": %d, "
+          "\"seed\": %llu, \"return\": %.6f, \"steps\": %d, \"success\": %s, "
+          "%s\"max_force_on_human\": %.6f, \"terminated\": %s, \"truncated\": %s}\n",
+          o.task.c_str(), o.policy.c_str(), o.action_noise, e,
+          static_cast<unsigned long long>(seed), episode_return, steps,
+          result.info.success ? "true" : "false", counters.c_str(), max_force,
+          result.terminated ? "true" : "false", result.truncated ? "true" : "false");
       std::fflush(stdout);
     }
   } catch (const std::exception& error) {
