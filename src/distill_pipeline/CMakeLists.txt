@@ -21,6 +21,7 @@ find_package(CLI11 CONFIG REQUIRED)
 add_library(distill_pipeline
   src/cli.cpp
   src/diffusion_eval_policy.cpp
+  src/episode_trace.cpp
   src/mlp_bc_eval_policy.cpp
   src/pipeline.cpp
   src/pipeline_config.cpp

@@ -1,5 +1,6 @@
 #include "assistive_sim/drinking_task.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <human_model/joint_index.hpp>
 #include <human_model/pose.hpp>
@@ -273,8 +274,10 @@ double DrinkingTask::step(const Eigen::VectorXd& action, Eigen::VectorXd& observ
   double reward = 0.0;
   for (const RewardTerm& t : info.reward_terms) reward += t.value;
   const int in_mouth = scene_->water->at_target();
+  const auto in_cup = std::count(held_.begin(), held_.end(), true);
   info.counters.assign({{"water_in_mouth", static_cast<double>(in_mouth)},
-                        {"water_spilled", static_cast<double>(scene_->water->spilled())}});
+                        {"water_spilled", static_cast<double>(scene_->water->spilled())},
+                        {"water_in_cup", static_cast<double>(in_cup)}});
   info.force_on_human = preference.nontarget_force;
   info.success = in_mouth >= c.success_count();
   observe(observation);

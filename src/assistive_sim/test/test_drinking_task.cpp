@@ -211,6 +211,7 @@ TEST_F(DrinkingTaskTest, WaterStaysInAStillUprightCupForTwoHundredSteps) {
   } while (!result.truncated);
   EXPECT_EQ(result.info.counter("water_spilled"), 0);
   EXPECT_EQ(result.info.counter("water_in_mouth"), 0);
+  EXPECT_EQ(result.info.counter("water_in_cup"), 64);
 }
 
 TEST_F(DrinkingTaskTest, TippingTheCupSpillsTheWater) {
@@ -224,6 +225,7 @@ TEST_F(DrinkingTaskTest, TippingTheCupSpillsTheWater) {
   for (int s = 1; s < 120 && info.counter("water_spilled") < 32; ++s) task.step(tip, obs, info);
   EXPECT_GE(info.counter("water_spilled"), 32);
   EXPECT_LT(count_in_cup(task), 32);
+  EXPECT_EQ(info.counter("water_in_cup"), count_in_cup(task));  // nothing reached the mouth
 }
 
 TEST_F(DrinkingTaskTest, SameSeedAndActionsGiveBitwiseIdenticalEpisodes) {

@@ -119,6 +119,21 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
                               "policy both runs evaluated)");
   compare_command->add_flag("--json", compare_json, "print JSON instead of Markdown");
 
+  std::string trace_dir, trace_policy;
+  std::uint64_t trace_seed = 0;
+  CLI::App* trace_command = app.add_subcommand(
+      "trace",
+      "Play one episode of a run's policy from a seed, as the eval stage plays it, and print "
+      "each step as a JSON line (action, reward terms, the task's counters, force on the "
+      "person), then a summary line.");
+  trace_command->add_option("run_dir", trace_dir, "the run directory")->required();
+  trace_command
+      ->add_option("--policy", trace_policy,
+                   "PPO stochastic, PPO deterministic, Diffusion or MLP BC (its stage must have "
+                   "finished)")
+      ->required();
+  trace_command->add_option("--seed", trace_seed, "the episode's reset seed")->required();
+
   std::vector<std::string> arguments;
   for (int i = argc - 1; i > 0; --i) arguments.emplace_back(argv[i]);  // CLI11 wants them reversed
   try {
@@ -131,6 +146,10 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   try {
     if (report_command->parsed()) {
       write_report(report_dir, &out);
+      return 0;
+    }
+    if (trace_command->parsed()) {
+      trace_episode(trace_dir, trace_policy, trace_seed, out);
       return 0;
     }
     if (compare_command->parsed()) {

@@ -69,31 +69,37 @@ std::vector<std::string> record_chosen_episodes(const StageContext& context,
 
 }  // namespace
 
-std::vector<std::string> run_eval_stage(const StageContext& context) {
-  const PipelineConfig& config = context.config;
-  const std::string ppo_path = context.run.path(run_files::kPpoPolicy).string();
-  const std::string ddpm_path = context.run.path(run_files::kDdpmCheckpoint).string();
+std::vector<eval::NamedPolicy> evaluation_policies(const RunDirectory& run,
+                                                   const PipelineConfig& config) {
+  const std::string ppo_path = run.path(run_files::kPpoPolicy).string();
+  const std::string ddpm_path = run.path(run_files::kDdpmCheckpoint).string();
   const auto ppo_policy = [ppo_path](ppo::ActionMode mode) {
     return [ppo_path, mode]() -> std::unique_ptr<eval::Policy> {
       return std::make_unique<PpoEvalPolicy>(ppo::Policy::load(ppo_path), mode);
     };
   };
+  // The config's sampler, which a run reusing another run's ddpm stage may change.
+  const ddpm_policy::SamplerSettings sampler{config.ddpm.sampler, config.ddpm.inference_steps,
+                                             config.ddpm_noise_scale};
   std::vector<eval::NamedPolicy> policies = {
       {policy_names::kPpoStochastic, ppo_policy(ppo::ActionMode::kStochastic)},
       {policy_names::kPpoDeterministic, ppo_policy(ppo::ActionMode::kDeterministic)},
-      {policy_names::kDiffusion, [ddpm_path, &config]() -> std::unique_ptr<eval::Policy> {
-         // The config's sampler, which a run reusing another run's ddpm stage may change.
-         const ddpm_policy::SamplerSettings sampler{
-             config.ddpm.sampler, config.ddpm.inference_steps, config.ddpm_noise_scale};
+      {policy_names::kDiffusion, [ddpm_path, sampler]() -> std::unique_ptr<eval::Policy> {
          return std::make_unique<DiffusionEvalPolicy>(ddpm_policy::load_policy(ddpm_path, sampler));
        }}};
   if (config.bc) {
-    const std::string bc_path = context.run.path(run_files::kBcPolicy).string();
+    const std::string bc_path = run.path(run_files::kBcPolicy).string();
     policies.push_back({policy_names::kMlpBc, [bc_path]() -> std::unique_ptr<eval::Policy> {
                           return std::make_unique<MlpBcEvalPolicy>(
                               ddpm_policy::MlpBcPolicy::load(bc_path));
                         }});
   }
+  return policies;
+}
+
+std::vector<std::string> run_eval_stage(const StageContext& context) {
+  const PipelineConfig& config = context.config;
+  const std::vector<eval::NamedPolicy> policies = evaluation_policies(context.run, config);
 
   eval::EvalRequest request;
   request.seeds = eval::consecutive_seeds(config.eval.first_seed, config.eval.episodes);

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "distill_pipeline/cli.hpp"
+#include "distill_pipeline/pipeline_config.hpp"
 #include "distill_pipeline/run_directory.hpp"
 #include "eval/atomic_file.hpp"
 #include "eval/episodes_csv.hpp"
@@ -51,6 +52,11 @@ TEST(Cli, HelpDescribesTheCommandsAndTheirOptions) {
   help = cli({"report", "--help"});
   EXPECT_EQ(help.status, 0);
   EXPECT_THAT(help.out, testing::HasSubstr("run_dir"));
+  help = cli({"trace", "--help"});
+  EXPECT_EQ(help.status, 0);
+  EXPECT_THAT(help.out,
+              testing::AllOf(testing::HasSubstr("run_dir"), testing::HasSubstr("--policy"),
+                             testing::HasSubstr("--seed"), testing::HasSubstr("JSON line")));
   help = cli({"compare", "--help"});
   EXPECT_EQ(help.status, 0);
   EXPECT_THAT(help.out,
@@ -70,6 +76,9 @@ TEST(Cli, BadInputPrintsAnErrorAndExitsWithStatusTwo) {
       {{"run", "--config", (out / "missing.yaml").string(), "--out", out.string()},
        "cannot open the file"},
       {{"report", out.string()}, "error: run directory " + out.string() + " has no config.yaml"},
+      {{"trace", out.string(), "--policy", "Diffusion", "--seed", "1"},
+       "error: run directory " + out.string() + " has no config.yaml"},
+      {{"trace", out.string(), "--seed", "1"}, "error: --policy is required"},
       {{"dance"}, "error: "}};
   for (const auto& [arguments, message] : cases) {
     const Outcome outcome = cli(arguments);
@@ -128,6 +137,23 @@ void write_evaluated_run(const std::filesystem::path& root, const std::string& d
   }
   eval::write_file_atomically(run.path("eval/episodes.csv"), eval::episodes_csv(report));
   run.mark_finished("eval", {"eval/episodes.csv"}, 1.0);
+}
+
+TEST(Cli, TraceRefusesAPolicyWhoseStageHasNotFinished) {
+  const auto dir = scratch("trace_unfinished");
+  const distill_pipeline::PipelineConfig config = distill_pipeline::load_pipeline_config(
+      distill_pipeline::preset_path(kConfigDir, "feeding", "tiny"));
+  distill_pipeline::RunDirectory(dir, distill_pipeline::to_yaml(config), false);
+  for (const auto& [policy, stage] : std::vector<std::pair<std::string, std::string>>{
+           {"PPO deterministic", "ppo"}, {"Diffusion", "ddpm"}, {"MLP BC", "bc"}}) {
+    const Outcome outcome = cli({"trace", dir.string(), "--policy", policy, "--seed", "3"});
+    EXPECT_EQ(outcome.status, 2) << policy;
+    EXPECT_THAT(outcome.err,
+                testing::HasSubstr("error: " + dir.string() + ": the " + stage +
+                                   " stage, which writes \"" + policy + "\", has not finished"));
+    EXPECT_EQ(outcome.out, "");
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Cli, ComparePairsTwoRunsOnTheirSharedSeeds) {

@@ -12,6 +12,7 @@
 #include "distill_pipeline/pipeline.hpp"
 #include "distill_pipeline/stages.hpp"
 #include "distill_pipeline/trajectory_dataset.hpp"
+#include "eval/episodes_csv.hpp"
 #include "eval/image.hpp"
 #include "tiny_run.hpp"
 
@@ -108,6 +109,36 @@ TEST(PipelineEndToEnd, TinyPresetRunsEveryStageAndLeavesReportAndDatasets) {
   EXPECT_EQ(distill_pipeline::run_cli(3, argv, cli_out, cli_err), 0) << cli_err.str();
   EXPECT_EQ(read_file(out / files::kReportJson), before);
   EXPECT_THAT(cli_out.str(), testing::HasSubstr("| Feeding |"));
+
+  // trace replays an evaluated episode of each policy exactly, one JSON line per step.
+  const eval::EvalReport evaluated =
+      eval::parse_episodes_csv(read_file(out / files::kEpisodes), "episodes.csv");
+  for (std::size_t p = 0; p < evaluated.policy_names.size(); ++p) {
+    const eval::EpisodeMetrics& episode = evaluated.episodes[p].back();
+    std::ostringstream trace;
+    const eval::EpisodeMetrics traced =
+        distill_pipeline::trace_episode(out, evaluated.policy_names[p], episode.seed, trace);
+    EXPECT_EQ(traced.success, episode.success) << evaluated.policy_names[p];
+    EXPECT_EQ(traced.length, episode.length) << evaluated.policy_names[p];
+    EXPECT_DOUBLE_EQ(traced.episode_return, episode.episode_return) << evaluated.policy_names[p];
+    EXPECT_EQ(traced.task_counters, episode.task_counters) << evaluated.policy_names[p];
+    std::istringstream lines(trace.str());
+    int step = 0;
+    for (std::string line; std::getline(lines, line); ++step) {
+      const nlohmann::json json = nlohmann::json::parse(line);
+      if (step <= traced.length) {
+        EXPECT_EQ(json.at("step"), step);
+        if (step > 0) EXPECT_EQ(json.at("action").size(), 7u);
+      } else {
+        EXPECT_EQ(json.at("summary").at("seed"), episode.seed);
+      }
+    }
+    EXPECT_EQ(step, traced.length + 2);  // the reset, every step, the summary
+  }
+  EXPECT_THAT([&] { distill_pipeline::trace_episode(out, "PPO", 1, cli_out); },
+              testing::ThrowsMessage<std::invalid_argument>(testing::HasSubstr(
+                  "no policy \"PPO\" (it has PPO stochastic, PPO deterministic, Diffusion, "
+                  "MLP BC)")));
 
   // Rerunning the same request skips every stage.
   std::ostringstream second_log;

@@ -20,6 +20,9 @@ StepOutcome SimEnvironment::step(const Eigen::VectorXd& action) {
   for (const assistive_sim::TaskCounter& counter : result_.info.counters) {
     outcome.task_counters[counter.name] = counter.value;
   }
+  for (const assistive_sim::RewardTerm& term : result_.info.reward_terms) {
+    outcome.reward_terms[term.name] = term.value;
+  }
   return outcome;
 }
 

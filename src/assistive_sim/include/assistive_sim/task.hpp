@@ -29,9 +29,10 @@ struct StepInfo {
   double force_on_human = 0.0;  // N, contact normal force of robot and tool on the human
   std::vector<RewardTerm> reward_terms;  // weighted terms of this step's reward
   // The task's counts so far this episode, the same names every step: Feeding food_in_mouth and
-  // food_spilled (particles); Drinking water_in_mouth and water_spilled; Bed Bathing
-  // targets_cleaned and targets (all of the episode's); Arm Manipulation best_score (m, the best
-  // -|elbow - stomach| - |wrist - waist| so far; success at >= -0.7).
+  // food_spilled (particles); Drinking water_in_mouth and water_spilled, and water_in_cup (the
+  // particles in the cup at this step); Bed Bathing targets_cleaned and targets (all of the
+  // episode's); Arm Manipulation best_score (m, the best -|elbow - stomach| - |wrist - waist| so
+  // far; success at >= -0.7).
   std::vector<TaskCounter> counters;
 
   double term(const std::string& name) const;     // throws std::invalid_argument if absent

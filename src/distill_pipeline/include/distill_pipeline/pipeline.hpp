@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "distill_pipeline/pipeline_config.hpp"
+#include "eval/episode_metrics.hpp"
 #include "eval/evaluation_comparison.hpp"
 
 namespace distill_pipeline {
@@ -58,5 +59,14 @@ void write_report(const std::filesystem::path& run_root, std::ostream* log);
 eval::EvaluationComparison compare_runs(const std::filesystem::path& first_run,
                                         const std::filesystem::path& second_run,
                                         const std::vector<std::string>& policies);
+
+/// Plays one episode of `policy` (a name of the eval stage: "PPO stochastic", "PPO deterministic",
+/// "Diffusion", "MLP BC") of the run from `seed`, as the eval stage plays it, and writes one JSON
+/// line after the reset and after every step (action, reward and its terms, the task's counters,
+/// force on the person, success, observation), then a "summary" line with the episode's metrics,
+/// which it returns. Throws std::invalid_argument naming the run and the policy or stage at fault
+/// (no such policy, its stage not finished).
+eval::EpisodeMetrics trace_episode(const std::filesystem::path& run_root, const std::string& policy,
+                                   std::uint64_t seed, std::ostream& out);
 
 }  // namespace distill_pipeline

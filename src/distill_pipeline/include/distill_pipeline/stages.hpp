@@ -7,6 +7,7 @@
 
 #include "distill_pipeline/pipeline.hpp"
 #include "distill_pipeline/run_directory.hpp"
+#include "eval/evaluation.hpp"
 
 namespace distill_pipeline {
 
@@ -53,6 +54,12 @@ std::vector<std::string> run_bc_stage(const StageContext& context);
 std::vector<std::string> run_ddpm_stage(const StageContext& context);
 std::vector<std::string> run_eval_stage(const StageContext& context);
 std::vector<std::string> run_report_stage(const StageContext& context);
+
+/// What the eval stage evaluates, as lazy factories over the run's policy files: PPO stochastic and
+/// deterministic (ppo stage), Diffusion (ddpm stage, sampled as the config says) and, when the
+/// config has a bc section, MLP BC (bc stage).
+std::vector<eval::NamedPolicy> evaluation_policies(const RunDirectory& run,
+                                                   const PipelineConfig& config);
 
 /// Opens a run directory whose eval stage finished (for the report and comparisons); throws
 /// std::invalid_argument naming the directory otherwise.

@@ -18,6 +18,7 @@ struct StepOutcome {
   bool success = false;         // the task's binary success predicate after this step
   double force_on_human = 0.0;  // N, contact normal force of robot and tool on the human
   std::map<std::string, double> task_counters;  // cumulative task measures, e.g. food_spilled
+  std::map<std::string, double> reward_terms;   // the weighted terms that make up the reward
 };
 
 /// A seeded episodic environment. The same seed gives the same initial state.
