@@ -23,6 +23,7 @@ struct Options {
   std::uint64_t seed = 1001;
   bool terminate_on_success = true;
   double action_noise = 0.0;
+  bool trace = false;
 };
 
 long parse_integer(const std::string& flag, const std::string& text) {
@@ -49,17 +50,24 @@ Options parse(int argc, char** argv) {
         for (const std::string& name : names) text += (text.empty() ? "" : "|") + name;
         return text;
       };
-      std::cout << "usage: assistive_sim_rollout [--task " << Options().task
-                << "] [--policy zero|random|scripted]\n"
-                   "       [--episodes N] [--seed S] [--no-terminate-on-success]\n"
-                   "       [--action-noise SIGMA]  (adds N(0, SIGMA^2) to each action component)\n"
-                   "--task: "
-                << joined(assistive_sim::registered_tasks())
-                << "\n--policy scripted: " << joined(assistive_sim::scripted_tasks()) << "\n";
+      std::cout
+          << "usage: assistive_sim_rollout [--task " << Options().task
+          << "] [--policy zero|random|scripted]\n"
+             "       [--episodes N] [--seed S] [--no-terminate-on-success]\n"
+             "       [--action-noise SIGMA]  (adds N(0, SIGMA^2) to each action component)\n"
+             "       [--trace]  (also one JSON line per step: action, reward terms, counters,\n"
+             "                   force on the person, observation)\n"
+             "--task: "
+          << joined(assistive_sim::registered_tasks())
+          << "\n--policy scripted: " << joined(assistive_sim::scripted_tasks()) << "\n";
       std::exit(0);
     }
     if (flag == "--no-terminate-on-success") {
       o.terminate_on_success = false;
+      continue;
+    }
+    if (flag == "--trace") {
+      o.trace = true;
       continue;
     }
     if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
@@ -96,6 +104,51 @@ Options parse(int argc, char** argv) {
     }
   }
   return o;
+}
+
+// "[v0, v1, ...]"
+std::string numbers_json(const Eigen::VectorXd& values) {
+  std::string json = "[";
+  for (Eigen::Index i = 0; i < values.size(); ++i) {
+    char number[32];
+    std::snprintf(number, sizeof number, "%s%.9g", i > 0 ? ", " : "", values[i]);
+    json += number;
+  }
+  return json + "]";
+}
+
+// "\"name\": value, " for each entry (the names are the tasks' identifiers).
+template <class Named>
+std::string named_values_json(const std::vector<Named>& entries) {
+  std::string json;
+  for (const Named& entry : entries) {
+    char field[96];
+    std::snprintf(field, sizeof field, "\"%s\": %.9g, ", entry.name, entry.value);
+    json += field;
+  }
+  return json;
+}
+
+// {"name": value, ...} without the trailing ", "
+template <class Named>
+std::string named_values_object(const std::vector<Named>& entries) {
+  std::string fields = named_values_json(entries);
+  if (!fields.empty()) fields.resize(fields.size() - 2);
+  return "{" + fields + "}";
+}
+
+// One step as distill_pipeline trace prints it, with the episode's index.
+void print_step(int episode, int step, const Eigen::VectorXd& action,
+                const assistive_sim::StepResult& result) {
+  std::printf(
+      "{\"episode\": %d, \"step\": %d, \"action\": %s, \"reward\": %.9g, \"reward_terms\": %s, "
+      "\"counters\": %s, \"force_on_human\": %.9g, \"success\": %s, \"terminated\": %s, "
+      "\"truncated\": %s, \"observation\": %s}\n",
+      episode, step, numbers_json(action).c_str(), result.reward,
+      named_values_object(result.info.reward_terms).c_str(),
+      named_values_object(result.info.counters).c_str(), result.info.force_on_human,
+      result.info.success ? "true" : "false", result.terminated ? "true" : "false",
+      result.truncated ? "true" : "false", numbers_json(result.observation).c_str());
 }
 
 }  // namespace
@@ -139,13 +192,9 @@ int main(int argc, char** argv) {
         episode_return += result.reward;
         max_force = std::max(max_force, result.info.force_on_human);
         ++steps;
+        if (o.trace) print_step(e, steps, applied, result);
       } while (!result.terminated && !result.truncated);
-      std::string counters;
-      for (const TaskCounter& counter : result.info.counters) {
-        char field[96];
-        std::snprintf(field, sizeof field, "\"%s\": %.6g, ", counter.name, counter.value);
-        counters += field;
-      }
+      const std::string counters = named_values_json(result.info.counters);
       std::printf(
           "{\"task\": \"%s\", \"policy\": \"%s\", \"action_noise\": %g, \"episode\": %d, "
           "\"seed\": %llu, \"return\": %.6f, \"steps\": %d, \"success\": %s, "
