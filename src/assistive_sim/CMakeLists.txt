@@ -50,6 +50,7 @@ add_library(assistive_sim
   src/scene_view.cpp
   src/scripted_controller.cpp
   src/scripted_arm_manipulation_controller.cpp
+  src/scripted_bed_bathing_controller.cpp
   src/scripted_drinking_controller.cpp
   src/scripted_feeding_controller.cpp
   src/seated_person.cpp

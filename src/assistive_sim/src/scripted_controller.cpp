@@ -3,13 +3,14 @@
 #include <stdexcept>
 
 #include "assistive_sim/scripted_arm_manipulation_controller.hpp"
+#include "assistive_sim/scripted_bed_bathing_controller.hpp"
 #include "assistive_sim/scripted_drinking_controller.hpp"
 #include "assistive_sim/scripted_feeding_controller.hpp"
 
 namespace assistive_sim {
 
 std::vector<std::string> scripted_tasks() {
-  return {"feeding", "drinking", "arm_manipulation"};
+  return {"feeding", "drinking", "bed_bathing", "arm_manipulation"};
 }
 
 ScriptedTask make_scripted_task(const std::string& name) {
@@ -30,6 +31,12 @@ ScriptedTask make_scripted_task(const std::string& name) {
     const std::shared_ptr<const ArmManipulationAssets> assets = ArmManipulationAssets::load();
     scripted.task = std::make_unique<ArmManipulationTask>(assets);
     scripted.controller = std::make_unique<ScriptedArmManipulationController>(assets);
+    return scripted;
+  }
+  if (name == "bed_bathing") {
+    const std::shared_ptr<const BedBathingAssets> assets = BedBathingAssets::load();
+    scripted.task = std::make_unique<BedBathingTask>(assets);
+    scripted.controller = std::make_unique<ScriptedBedBathingController>(assets);
     return scripted;
   }
   std::string known;

@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <jaco_model/jacobian.hpp>
 #include <stdexcept>
+#include <string>
 
 namespace assistive_sim {
 
@@ -37,9 +38,23 @@ Eigen::VectorXd tool_ik_action(const RobotRig& rig, const jaco_model::Matrix6Xd&
     j.bottomRows<3>() = projection * j.bottomRows<3>();
     error.tail<3>() = projection * error.tail<3>();
   }
-  const Eigen::Matrix<double, 6, 6> jjt =
-      j * j.transpose() + step.damping * step.damping * Eigen::Matrix<double, 6, 6>::Identity();
-  const Eigen::Matrix<double, 7, 1> dq = j.transpose() * jjt.ldlt().solve(error);
+  if (step.rotation_weight != 1.0) {
+    j.bottomRows<3>() *= step.rotation_weight;
+    error.tail<3>() *= step.rotation_weight;
+  }
+  const Eigen::Matrix<double, 6, 6> damping =
+      step.damping * step.damping * Eigen::Matrix<double, 6, 6>::Identity();
+  Eigen::Matrix<double, 7, 1> dq;
+  if (step.joint_weights.size() == 0) {
+    dq = j.transpose() * (j * j.transpose() + damping).ldlt().solve(error);
+  } else if (step.joint_weights.size() == 7) {
+    const Eigen::Matrix<double, 7, 6> wjt = step.joint_weights.asDiagonal() * j.transpose();
+    dq = wjt * (j * wjt + damping).ldlt().solve(error);
+  } else {
+    throw std::invalid_argument(
+        "tool_ik_action: joint_weights must be empty or have 7 entries (got " +
+        std::to_string(step.joint_weights.size()) + ")");
+  }
   const double per_step = gains.action_multiplier * gains.frame_skip;
   return (dq / per_step).cwiseMax(-1.0).cwiseMin(1.0);
 }

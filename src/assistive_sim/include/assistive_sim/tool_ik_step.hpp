@@ -18,6 +18,11 @@ struct ToolIkStep {
   /// axis; zero: the whole orientation is controlled.
   Eigen::Vector3d free_axis = Eigen::Vector3d::Zero();
   double damping = 0.05;  // DLS lambda
+  /// Weight of the rotation rows against the position rows (< 1: the position comes first).
+  double rotation_weight = 1.0;
+  /// (7) weight of each arm joint in the step, e.g. jaco_model's joint-limit weights so that a
+  /// joint near its limit moves less; empty: every joint 1.
+  Eigen::VectorXd joint_weights;
 };
 
 /// Where a task's observation holds the Jaco's seven joint angles.
@@ -35,8 +40,10 @@ const jaco_model::Matrix6Xd& tool_jacobian_at_observation(
 
 /// `jacobian` is jaco_model's frame Jacobian of rig.tool_frame (robot base axes). Returns the
 /// 7-d action, clipped to [-1, 1], whose joint deltas (action x multiplier x frame_skip) are
-/// J^T (J J^T + lambda^2 I)^-1 [position_error; rotation_error] with J the point's arm
-/// Jacobian; with a free axis a, the rotation rows and error are projected by I - a a^T.
+/// W J^T (J W J^T + lambda^2 I)^-1 [position_error; rotation_error] with J the point's arm
+/// Jacobian, its rotation rows and error scaled by rotation_weight, and W the diagonal of
+/// joint_weights (I when empty); with a free axis a, the rotation rows and error are projected by
+/// I - a a^T. Throws std::invalid_argument when joint_weights is neither empty nor 7 long.
 Eigen::VectorXd tool_ik_action(const RobotRig& rig, const jaco_model::Matrix6Xd& jacobian,
                                const ToolIkStep& step, const RobotGains& gains);
 
