@@ -78,14 +78,14 @@ TEST_P(ScriptedControllerTest, SucceedsOnAtLeastEightyPercentOfTwentySeeds) {
   EXPECT_GE(run_twenty_seeds(GetParam()).successes, 16);
 }
 
-// Bed Bathing's controller is not there yet (README, Scripted controllers): 5 of 20 here.
+// Bed Bathing's controller is not there yet (README, Scripted controllers): 9 of 20 here.
 INSTANTIATE_TEST_SUITE_P(EveryTaskButBedBathing, ScriptedControllerTest,
                          testing::Values("feeding", "drinking", "arm_manipulation"));
 
 TEST(ScriptedBedBathingTest, CleansMostOfWhatSuccessNeedsAndSucceedsOnSomeSeeds) {
   const ScriptedRecord record = run_twenty_seeds("bed_bathing");
   EXPECT_GE(record.mean_share_of_needed, 0.8);  // 0.87 measured
-  EXPECT_GE(record.successes, 3);               // 5 measured; PPO at 2 M steps: 8.5 %
+  EXPECT_GE(record.successes, 5);               // 9 measured; PPO at 2 M steps: 8.5 %
 }
 
 class ToolIkStepTest : public testing::Test {

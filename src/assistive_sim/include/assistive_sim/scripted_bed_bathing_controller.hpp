@@ -46,7 +46,7 @@ struct ScriptedBedBathingConfig {
   double forearm_from = 0.02;         // m past the elbow
   double forearm_to_share = 0.8;      // of the forearm (the hip overhangs the wrist end)
   double reached = 0.015;             // m, an approach ends this close to its point ...
-  int approach_steps = 30;            // ... or after this many steps
+  int approach_steps = 20;            // ... or after this many steps
   double max_step = 0.08;             // m, largest Cartesian correction asked per step
   double max_turn = 0.3;              // rad, largest rotation asked per step
   double rotation_weight = 0.3;       // of the orientation rows (ToolIkStep)
