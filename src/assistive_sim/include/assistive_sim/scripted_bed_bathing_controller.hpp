@@ -5,7 +5,7 @@
 // (tool_ik_step.hpp). The cloth's position comes first: its orientation (cloth facing the limb,
 // long side along it) is asked for with a low weight, and the elbow and the wrist hinge are all
 // but held, because the arm lies near the edge of the Jaco's reach. It cleans most of the targets
-// success needs on every seed but reaches the 30 % on only a third of them (README, Scripted
+// success needs on every seed but reaches the 30 % on fewer than half of them (README, Scripted
 // controllers).
 #include <jaco_model/data.hpp>
 #include <memory>
