@@ -4,8 +4,8 @@
 // arm and forearm, out and back), by damped least-squares steps on jaco_model's Jacobian
 // (tool_ik_step.hpp). The cloth's position comes first: its orientation (cloth facing the limb,
 // long side along it) is asked for with a low weight, and the elbow and the wrist hinge are all
-// but held, because the arm lies near the edge of the Jaco's reach. It cleans most of the targets
-// success needs on every seed but reaches the 30 % on fewer than half of them (README, Scripted
+// but held, because the arm lies near the edge of the Jaco's reach. It cleans on average most of
+// the targets success needs, but reaches the 30 % on fewer than half of the seeds (README, Scripted
 // controllers).
 #include <jaco_model/data.hpp>
 #include <memory>
