@@ -40,7 +40,9 @@ ScriptedBedBathingController::ScriptedBedBathingController(
     : assets_(std::move(assets)),
       config_(config),
       data_(assets_->robot.kinematics),
-      q_(assets_->robot.nominal_kinematics_q()) {
+      q_(assets_->robot.nominal_kinematics_q()),
+      cloth_face_(props::wiper_cloth_frame() *
+                  Eigen::Vector3d(0, 0, -props::wiper_cloth().collision.front().box_size.z() / 2)) {
   if (config_.joint_weights.size() != 7) {
     throw std::invalid_argument(
         "ScriptedBedBathingController: joint_weights must have 7 entries (got " +
@@ -93,9 +95,7 @@ Eigen::VectorXd ScriptedBedBathingController::act(const Eigen::VectorXd& observa
       origin + along_ * axis + (radius + (approaching_ ? config_.hover : -config_.press)) * normal;
 
   const Eigen::Isometry3d& tool = data_.frame_poses[rig.tool_frame];
-  const double cloth_thickness = props::wiper_cloth().collision.front().box_size.z();
-  const Eigen::Vector3d face =
-      tool * (props::wiper_cloth_frame() * Eigen::Vector3d(0, 0, -cloth_thickness / 2));
+  const Eigen::Vector3d face = tool * cloth_face_;
   ToolIkStep step;
   step.point_offset = face - tool.translation();
   step.position_error = wanted - face;

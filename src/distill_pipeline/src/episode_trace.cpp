@@ -10,13 +10,6 @@ namespace distill_pipeline {
 
 namespace {
 
-// The stage that writes the file a policy of the eval stage loads.
-std::string stage_of(const std::string& policy) {
-  if (policy == policy_names::kDiffusion) return "ddpm";
-  if (policy == policy_names::kMlpBc) return "bc";
-  return "ppo";
-}
-
 nlohmann::json vector_json(const Eigen::VectorXd& values) {
   return std::vector<double>(values.data(), values.data() + values.size());
 }
@@ -74,7 +67,7 @@ eval::EpisodeMetrics trace_episode(const std::filesystem::path& run_root,
     throw std::invalid_argument(run_root.string() + ": no policy \"" + policy_name + "\" (it has " +
                                 known + ")");
   }
-  const std::string stage = stage_of(policy_name);
+  const std::string stage = stage_writing(policy_name);
   if (!run.finished(stage)) {
     throw std::invalid_argument(run_root.string() + ": the " + stage + " stage, which writes \"" +
                                 policy_name + "\", has not finished");

@@ -69,6 +69,12 @@ std::vector<std::string> record_chosen_episodes(const StageContext& context,
 
 }  // namespace
 
+std::string stage_writing(const std::string& policy) {
+  if (policy == policy_names::kDiffusion) return "ddpm";
+  if (policy == policy_names::kMlpBc) return "bc";
+  return "ppo";
+}
+
 std::vector<eval::NamedPolicy> evaluation_policies(const RunDirectory& run,
                                                    const PipelineConfig& config) {
   const std::string ppo_path = run.path(run_files::kPpoPolicy).string();

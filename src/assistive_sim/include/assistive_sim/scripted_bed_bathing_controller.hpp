@@ -71,7 +71,8 @@ class ScriptedBedBathingController final : public ScriptedController {
   std::shared_ptr<const BedBathingAssets> assets_;
   ScriptedBedBathingConfig config_;
   jaco_model::Data data_;
-  Eigen::VectorXd q_;  // (nq)
+  Eigen::VectorXd q_;           // (nq)
+  Eigen::Vector3d cloth_face_;  // centre of the cloth's wiping face, tool frame
   std::size_t stroke_ = 0;
   bool approaching_ = true;
   int approach_step_ = 0;

@@ -61,6 +61,9 @@ std::vector<std::string> run_report_stage(const StageContext& context);
 std::vector<eval::NamedPolicy> evaluation_policies(const RunDirectory& run,
                                                    const PipelineConfig& config);
 
+/// The stage whose output file one of evaluation_policies() loads ("ppo", "bc" or "ddpm").
+std::string stage_writing(const std::string& policy);
+
 /// Opens a run directory whose eval stage finished (for the report and comparisons); throws
 /// std::invalid_argument naming the directory otherwise.
 RunDirectory open_evaluated_run(const std::filesystem::path& root);
