@@ -7,11 +7,27 @@
 namespace assistive_sim::cup {
 namespace {
 
-constexpr double kFloorThickness = 0.01;  // m: a falling 5 mm sphere must not tunnel
+// plastic_coffee_cup_vhacd.obj at scale 0.045, measured on its 41 convex hulls (tool frame, the
+// cup's axis along +y from the mesh's bottom at the origin): a 7 mm floor, a wall tapering from
+// 33 mm inner radius at the floor to 42 mm at 98 mm, then a straight band of 42 mm up to the rim
+// at 125.5 mm (the outer lip 47 mm from the axis).
+constexpr double kFloorTop = 0.007;     // tool y
+constexpr double kTaperTop = 0.098;     // tool y, where the band begins
+constexpr double kRim = 0.1255;         // tool y
+constexpr double kFloorRadius = 0.033;  // inner, at the floor
+constexpr double kBandRadius = 0.042;   // inner, from kTaperTop to the rim
+constexpr double kFloorThickness =
+    0.01;  // m (the mesh's is 7 mm): a falling 5 mm sphere must not tunnel
 constexpr double kWallThickness = 0.005;
-constexpr double kBottomRadius = 0.03;  // inner, at the floor
-constexpr double kTopRadius = 0.04;     // inner, at the rim
 constexpr int kSegments = 16;
+
+// Cup-local frame at tool height y: z along the cup's axis (tool +y).
+Eigen::Isometry3d along_axis(double y) {
+  Eigen::Isometry3d k = Eigen::Isometry3d::Identity();
+  k.translation() = Eigen::Vector3d(0, y, 0);
+  k.linear() = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  return k;
+}
 
 }  // namespace
 
@@ -30,26 +46,30 @@ Eigen::Vector3d bottom_centre_in_tool() {
   return frame_in_tool() * Eigen::Vector3d(0, 0, 0.07);
 }
 
+Eigen::Vector3d rim_centre_in_tool() {
+  return Eigen::Vector3d(0, kRim, 0);
+}
+
+double lip_radius() {
+  return kBandRadius + kWallThickness;
+}
+
 LinkDescription link() {
   LinkDescription cup;
   cup.name = "cup";
   cup.mass = 1.0;  // drinking.py tool mass
-  const Eigen::Vector3d bottom = bottom_centre_in_tool();
-  const double height = (top_centre_in_tool() - bottom).norm();
-  // Cup-local frame K: origin at the bottom centre, z along the cup axis (tool +y).
-  Eigen::Isometry3d k = Eigen::Isometry3d::Identity();
-  k.translation() = bottom;
-  k.linear() = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  Eigen::Isometry3d floor = Eigen::Isometry3d::Identity();
-  floor.translation() = Eigen::Vector3d(0, 0, -0.5 * kFloorThickness);
-  cup.collision.push_back(
-      Shape::cylinder(kBottomRadius + kWallThickness, kFloorThickness, k * floor));
-  // The walls: the 16-gon frustum inscribed in the inner radii, as leaning boxes (exact
-  // sphere-box contacts for the water, and far cheaper than hulls through GJK).
+  Eigen::Isometry3d floor = along_axis(kFloorTop);
+  floor.translation().y() -= 0.5 * kFloorThickness;
+  cup.collision.push_back(Shape::cylinder(kFloorRadius + kWallThickness, kFloorThickness, floor));
+  // The walls: 16-gon frusta inscribed in the inner radii, as leaning boxes (exact sphere-box
+  // contacts for the water, and far cheaper than hulls through GJK): the taper, then the band.
   const double inscribed = std::cos(M_PI / kSegments);
-  const double lean = std::atan((kTopRadius - kBottomRadius) * inscribed / height);
-  props::add_polygon_walls(kSegments, kBottomRadius * inscribed, height, kWallThickness, lean,
-                           M_PI / kSegments, k, cup.collision);
+  const double taper_height = kTaperTop - kFloorTop;
+  const double lean = std::atan((kBandRadius - kFloorRadius) * inscribed / taper_height);
+  props::add_polygon_walls(kSegments, kFloorRadius * inscribed, taper_height, kWallThickness, lean,
+                           M_PI / kSegments, along_axis(kFloorTop), cup.collision);
+  props::add_polygon_walls(kSegments, kBandRadius * inscribed, kRim - kTaperTop, kWallThickness,
+                           0.0, M_PI / kSegments, along_axis(kTaperTop), cup.collision);
   // PyBullet's createMultiBody (tool.py passes no inertial frame) puts the centre of mass at the
   // mesh origin, the tool frame's, and takes the inertia of the collision shape's bounding box
   // (btCompoundShape::calculateLocalInertia): plastic_coffee_cup_vhacd.obj at scale 0.045 spans

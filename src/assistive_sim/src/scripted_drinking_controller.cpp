@@ -12,14 +12,14 @@ namespace {
 
 /// The rim point the water leaves from: the lowest one, or while the cup is nearly upright (no
 /// lowest point yet) the one leaning toward `toward`. Vectors in one frame; `axis` unit.
-Eigen::Vector3d pouring_lip(const Eigen::Vector3d& top, const Eigen::Vector3d& axis,
+Eigen::Vector3d pouring_lip(const Eigen::Vector3d& rim, const Eigen::Vector3d& axis,
                             const Eigen::Vector3d& up, const Eigen::Vector3d& toward,
                             double radius) {
   auto in_rim_plane = [&axis](const Eigen::Vector3d& v) { return v - v.dot(axis) * axis; };
   constexpr double kMinLean = 0.3;  // sine of the tilt below which the face direction blends in
   Eigen::Vector3d down = in_rim_plane(-up);
   if (down.norm() < kMinLean) down += (kMinLean - down.norm()) * in_rim_plane(toward).normalized();
-  return top + radius * down.normalized();
+  return rim + radius * down.normalized();
 }
 
 }  // namespace
@@ -70,7 +70,8 @@ Eigen::VectorXd ScriptedDrinkingController::act(const Eigen::VectorXd& observati
   ToolIkStep step;
   step.damping = config_.damping;
   if (pouring_) {
-    const Eigen::Vector3d lip = pouring_lip(top, axis, up, -face, config_.lip_radius);
+    const Eigen::Vector3d lip =
+        pouring_lip(cup * cup::rim_centre_in_tool(), axis, up, -face, cup::lip_radius());
     step.point_offset = lip - cup.translation();
     step.position_error = mouth + config_.lip_offset * face - lip;
   } else {

@@ -1,9 +1,11 @@
 #include <gtest/gtest.h>
 
 #include "arm_configurations.hpp"
+#include "assistive_sim/collision_queries.hpp"
 #include "assistive_sim/cup.hpp"
 #include "assistive_sim/drinking_task.hpp"
 #include "assistive_sim/env.hpp"
+#include "assistive_sim/props.hpp"
 #include "assistive_sim/task_registry.hpp"
 
 namespace assistive_sim {
@@ -43,6 +45,39 @@ TEST(CupTest, MassPropertiesAreThoseOfPyBulletsCreateMultiBodyOfTheCupMesh) {
   EXPECT_NEAR(cup.principal_inertia.x(), (across2 + along2) / 12.0, 1e-15);
   EXPECT_NEAR(cup.principal_inertia.y(), 2 * across2 / 12.0, 1e-15);
   EXPECT_NEAR(cup.principal_inertia.z(), (across2 + along2) / 12.0, 1e-15);
+}
+
+TEST(CupTest, ShapeIsThatOfTheCoffeeCupMeshsHulls) {
+  // plastic_coffee_cup_vhacd.obj at scale 0.045: the floor's top 7 mm above the mesh's bottom (the
+  // tool origin), inner radius 33 mm there, 42 mm from 98 mm up to the rim at 125.5 mm.
+  EXPECT_TRUE(cup::rim_centre_in_tool().isApprox(Eigen::Vector3d(0, 0.1255, 0), 1e-12));
+  EXPECT_NEAR((cup::rim_centre_in_tool() - cup::top_centre_in_tool()).norm(), 0.0105, 1e-12);
+  EXPECT_NEAR(cup::lip_radius(), 0.047, 1e-12);
+  FclBody cup_fcl(std::make_shared<const FclShapes>(props::single_link_body("cup", cup::link())));
+  cup_fcl.set_link_poses({Eigen::Isometry3d::Identity()});
+  // A 1 mm probe sphere at (radius, y, 0) of the tool frame: free where the hulls are hollow, in
+  // collision in the wall or the floor.
+  const auto hits = [&cup_fcl](double radius, double y) {
+    LinkDescription probe;
+    probe.name = "probe";
+    Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
+    at.translation() = Eigen::Vector3d(radius, y, 0);
+    probe.collision.push_back(Shape::sphere(0.001, at));
+    FclBody probe_fcl(std::make_shared<const FclShapes>(props::single_link_body("probe", probe)));
+    probe_fcl.set_link_poses({Eigen::Isometry3d::Identity()});
+    BodyCollisionRequest request;
+    request.a = &probe_fcl;
+    request.b = &cup_fcl;
+    BodyCollisionResult result;
+    return collide_bodies(request, result);
+  };
+  EXPECT_FALSE(hits(0.0, 0.009));    // just above the floor
+  EXPECT_TRUE(hits(0.0, 0.004));     // in the floor
+  EXPECT_FALSE(hits(0.030, 0.012));  // inside the taper near the floor ...
+  EXPECT_TRUE(hits(0.037, 0.012));   // ... and in its wall
+  EXPECT_FALSE(hits(0.039, 0.11));   // inside the band ...
+  EXPECT_TRUE(hits(0.044, 0.11));    // ... and in its wall
+  EXPECT_FALSE(hits(0.044, 0.128));  // above the rim
 }
 
 TEST(CupTest, InCylinderPredicateOnConstructedPoints) {
@@ -109,15 +144,14 @@ TEST_F(DrinkingTaskTest, SixtyFourWaterSpheresSettleInTheCup) {
   Eigen::VectorXd obs;
   task.reset(3, obs);
   ASSERT_EQ(task.water_positions().size(), 64u);
-  // Under the stack (10 solver iterations, contact ERP 0.08) a few spheres of the bottom layer
-  // sink up to a few mm into the floor, below the predicate's bottom centre; every sphere is in the
-  // cylinder once it is extended 5 mm below the floor.
-  EXPECT_GE(count_in_cup(task), 60);
-  const Eigen::Vector3d bottom = task.cup_bottom_centre(), top = task.cup_top_centre();
-  const Eigen::Vector3d axis = (top - bottom).normalized();
+  // The floor's top is 17 mm above the predicate's bottom centre, as the mesh's is above
+  // drinking.py's: every sphere is held, also those of the bottom layer that the stack presses a
+  // few mm into the floor (10 solver iterations, contact ERP 0.08).
+  EXPECT_EQ(count_in_cup(task), 64);
+  const Eigen::Vector3d bottom = task.cup_bottom_centre();
   for (const Eigen::Vector3d& p : task.water_positions()) {
-    EXPECT_TRUE(cup::in_cylinder(bottom - 0.005 * axis, top, cup::kPredicateRadius, p));
     // Settled: on the floor or on each other, below the spawn height (7.5 cm above the base).
+    EXPECT_GT(p.z() - bottom.z(), 0.01);
     EXPECT_LT(p.z() - bottom.z(), 0.07);
   }
 }

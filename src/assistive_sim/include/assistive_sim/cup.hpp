@@ -16,11 +16,17 @@ Eigen::Vector3d top_centre_in_tool();
 Eigen::Vector3d bottom_centre_in_tool();
 constexpr double kPredicateRadius = 0.05;  // m, util.points_in_cylinder radius of drinking.py
 
-/// The cup, 1 kg (drinking.py tool mass), in the tool frame: a 10 mm floor disc whose top is the
-/// bottom centre, and 16 wall panels (boxes, 5 mm thick, props::add_polygon_walls) from the floor
-/// to the top centre's height: a 16-gon frustum inscribed in an inner radius growing from 0.03 m
-/// at the floor to 0.04 m at the rim (the plastic coffee cup at scale 0.045 is about 8 cm across
-/// and 12.5 cm high).
+/// The rim's centre in the tool frame, (0, 0.1255, 0): 1.05 cm beyond the top centre, as the mesh's
+/// rim is beyond drinking.py's top centre.
+Eigen::Vector3d rim_centre_in_tool();
+/// m, the rim's outer lip from the cup's axis, where the water leaves a tilted cup.
+double lip_radius();
+
+/// The cup, 1 kg (drinking.py tool mass), in the tool frame, shaped as plastic_coffee_cup_vhacd.obj
+/// at scale 0.045 (measured on its convex hulls): a 10 mm floor disc whose top is 7 mm above the
+/// mesh's bottom (the tool origin), and two rings of 16 wall panels (boxes, 5 mm thick,
+/// props::add_polygon_walls), 16-gon frusta inscribed in the inner radius: tapering from 33 mm at
+/// the floor to 42 mm at 98 mm, then straight up to the rim at 125.5 mm.
 LinkDescription link();
 
 /// True when `point` lies in the cylinder of `radius` between `bottom` and `top`

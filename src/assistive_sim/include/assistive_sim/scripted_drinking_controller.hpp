@@ -17,7 +17,6 @@ struct ScriptedDrinkingConfig {
   double approach_distance = 0.07;  // m, cup top centre in front of the mouth along the face normal
   double approach_below = 0.02;     // m, and this far below it
   double switch_distance = 0.02;    // m, to the approach point before tilting
-  double lip_radius = 0.045;        // m, rim lip from the cup axis (cup.hpp: 0.04 inner + wall)
   double lip_offset = 0.01;         // m, lip held this far in front of the mouth while pouring
   double tilt_rate = 0.03;          // rad per step
   double max_tilt = 1.6;            // rad from upright
