@@ -43,7 +43,13 @@ Eigen::VectorXd ScriptedFeedingController::act(const Eigen::VectorXd& observatio
   if (step.position_error.norm() > config_.max_step) {
     step.position_error *= config_.max_step / step.position_error.norm();
   }
-  const Eigen::AngleAxisd rotation_error(reference_orientation_ * spoon.linear().transpose());
+  // Once at the mouth the spoon tips about the horizontal across the face (config_.tip).
+  const Eigen::Vector3d up = rig.base.linear().transpose() * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d across = face_normal.cross(up).normalized();
+  const Eigen::Matrix3d wanted_orientation =
+      approached_ ? Eigen::Matrix3d(Eigen::AngleAxisd(config_.tip, across) * reference_orientation_)
+                  : reference_orientation_;
+  const Eigen::AngleAxisd rotation_error(wanted_orientation * spoon.linear().transpose());
   step.rotation_error = rotation_error.angle() * rotation_error.axis();
   step.damping = config_.damping;
   return tool_ik_action(rig, jacobian, step, assets_->config.gains);

@@ -98,10 +98,18 @@ TEST_F(FeedingTaskTest, SuccessNeedsSixOfEightFood) {
 TEST_F(FeedingTaskTest, FoodDroppedIntoTheMouthIsEatenAndRewarded) {
   FeedingTask task(assets_);
   Eigen::VectorXd obs;
-  task.reset(3, obs);
-  // Released 5 cm above the mouth, a sphere falls 5.9 cm in one 0.1 s control step.
+  task.reset(4, obs);
+  // A sphere falls 5.9 cm in one 0.1 s control step: two rows of three (the head nearly upright
+  // on this seed), released 5.9 and 7 cm
+  // above points 2.2 cm in front of the mouth (clear of the nose, 1.2-1.6 cm out), end within
+  // 2.8 cm of it.
+  Eigen::Vector3d front = task.head_pose().linear() * Eigen::Vector3d(0, -1, 0);
+  front.z() = 0.0;
+  front.normalize();
+  const Eigen::Vector3d across = Eigen::Vector3d::UnitZ().cross(front);
   for (int i = 0; i < 6; ++i) {
-    task.place_food(i, task.mouth_position() + Eigen::Vector3d(0.002 * i, 0, 0.05));
+    task.place_food(i, task.mouth_position() + 0.022 * front + 0.012 * (i % 3 - 1) * across +
+                           Eigen::Vector3d(0, 0, 0.059 + 0.011 * (i / 3)));
   }
   StepInfo info;
   task.step(Eigen::VectorXd::Zero(7), obs, info);

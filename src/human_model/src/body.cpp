@@ -27,7 +27,12 @@ struct Dimensions {
   double foot_capsule_y, foot_capsule_z;
   Ellipsoid head;
   Eigen::Vector3d head_centre;  // in the head link frame
-  Eigen::Vector3d mouth;        // in the head link frame (feeding.py / drinking.py)
+  // The face of the reference's head mesh (measured on its convex hulls, README): a vertical
+  // capsule whose front passes 2 mm in front of the mouth from the chin to the forehead, and the
+  // nose, a short vertical capsule above the mouth; both inside the head's mass (the ellipsoid's).
+  Capsule face, nose;
+  Eigen::Vector3d face_centre, nose_centre;  // in the head link frame
+  Eigen::Vector3d mouth;                     // in the head link frame (feeding.py / drinking.py)
 };
 
 Dimensions dimensions(const BodyParams& p) {
@@ -67,6 +72,10 @@ Dimensions dimensions(const BodyParams& p) {
     d.head.semi_axes = Eigen::Vector3d(0.075, 0.10, 0.115);
     d.head_centre = Eigen::Vector3d(0.0, -0.02, 0.095);
     d.mouth = Eigen::Vector3d(0.0, -0.11, 0.03);
+    d.face = {0.045, 0.125};
+    d.face_centre = Eigen::Vector3d(0.0, -0.067, 0.0875);
+    d.nose = {0.012, 0.03};
+    d.nose_centre = Eigen::Vector3d(0.0, -0.114, 0.075);
   } else {
     d.mass = 62.5;  // config.ini human_female mass
     d.chest = {0.127 * rs, 0.01};
@@ -101,6 +110,10 @@ Dimensions dimensions(const BodyParams& p) {
     d.head.semi_axes = Eigen::Vector3d(0.07, 0.09, 0.11);
     d.head_centre = Eigen::Vector3d(0.0, -0.015, 0.085);
     d.mouth = Eigen::Vector3d(0.0, -0.10, 0.03);
+    d.face = {0.04, 0.125};
+    d.face_centre = Eigen::Vector3d(0.0, -0.062, 0.0775);
+    d.nose = {0.011, 0.03};
+    d.nose_centre = Eigen::Vector3d(0.0, -0.1015, 0.065);
   }
   return d;
 }
@@ -243,6 +256,8 @@ class BodyBuilder {
     body_part(link::kNeck, shape("neck", d_.neck, frame(Eigen::Vector3d(0, 0, d_.neck_capsule_z))),
               0.01);
     body_part(link::kHead, shape("head", d_.head, frame(d_.head_centre)), 0.07);
+    body_part(link::kHead, shape("face", d_.face, frame(d_.face_centre)), 0.0);
+    body_part(link::kHead, shape("nose", d_.nose, frame(d_.nose_centre)), 0.0);
   }
 
   void add_waist() {

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -215,17 +216,38 @@ TEST(Body, LandmarksSitOnTheReferenceLinks) {
   }
 }
 
-TEST(Body, MouthLiesJustInFrontOfTheHeadSurfaceOnTheFaceSide) {
+// Signed distance (m) from `point` (head link frame) to a vertical capsule shape of the head.
+double capsule_distance(const human_model::Shape& shape, const Eigen::Vector3d& point) {
+  const auto& capsule = std::get<human_model::Capsule>(shape.geometry);
+  const Eigen::Vector3d local = shape.origin.inverse() * point;
+  const double z = std::clamp(local.z(), -capsule.length / 2, capsule.length / 2);
+  return (local - Eigen::Vector3d(0, 0, z)).norm() - capsule.radius;
+}
+
+TEST(Body, TheFaceIsThatOfTheReferenceHeadMeshWithTheMouthOnIt) {
+  // Measured on BaseHeadMeshes_v5_{male,female}_cropped_reduced_compressed_vhacd.obj as
+  // human_creation.py places them: the mouth landmark lies on the face (0-4 mm inside its hulls),
+  // the chin 1.5-4 cm below it is within 6 mm of the mouth's plane, and the nose stands 1.2-1.6 cm
+  // in front of it 2-6 cm above.
   for (Sex sex : {Sex::kMale, Sex::kFemale}) {
     const Body body = body_of(sex);
-    const auto& head = body.link(human_model::link::kHead).shapes.front();
-    const auto& ellipsoid = std::get<human_model::Ellipsoid>(head.geometry);
+    const auto& shapes = body.link(human_model::link::kHead).shapes;
+    ASSERT_EQ(shapes.size(), 3u);
+    EXPECT_EQ(shapes[1].name, "face");
+    EXPECT_EQ(shapes[2].name, "nose");
     const Eigen::Vector3d mouth = body.landmark(human_model::Landmark::kMouth).offset;
-    const Eigen::Vector3d local = head.origin.inverse() * mouth;
-    const double level = local.cwiseQuotient(ellipsoid.semi_axes).norm();  // 1 on the surface
-    EXPECT_GT(level, 1.0) << human_model::to_string(sex);
-    EXPECT_LT(level, 1.15) << human_model::to_string(sex);
-    EXPECT_LT(local.y(), 0.0);  // the face looks along -y
+    const std::string name = human_model::to_string(sex);
+    EXPECT_NEAR(capsule_distance(shapes[1], mouth), -0.002, 1e-9) << name;
+    // The chin: 3 cm below the mouth and 6 mm behind its plane is inside the face.
+    EXPECT_LT(capsule_distance(shapes[1], mouth + Eigen::Vector3d(0, 0.006, -0.03)), 0.0) << name;
+    // The nose: 4 cm above the mouth it reaches 1.2 cm in front of the mouth's plane.
+    EXPECT_LT(capsule_distance(shapes[2], mouth + Eigen::Vector3d(0, -0.012, 0.04)), 0.0) << name;
+    EXPECT_GT(capsule_distance(shapes[2], mouth + Eigen::Vector3d(0, -0.017, 0.04)), 0.0) << name;
+    // The face and the nose leave the head's mass and inertia to the ellipsoid's.
+    EXPECT_TRUE(body.link(human_model::link::kHead)
+                    .inertia.isApprox(human_model::bounding_box_inertia(
+                        shapes[0], body.link(human_model::link::kHead).mass)))
+        << name;
   }
 }
 

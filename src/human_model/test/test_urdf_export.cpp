@@ -127,8 +127,11 @@ TEST(UrdfExport, HeadIsTheUnitSphereMeshScaledToTheEllipsoid) {
   ASSERT_TRUE(model);
   EXPECT_EQ(model->getName(), "patient");
   const auto head = model->getLink("head");
-  ASSERT_EQ(head->collision_array.size(), 1u);
+  // The ellipsoid, then the face and the nose capsules (a cylinder and two end spheres each).
+  ASSERT_EQ(head->collision_array.size(), 7u);
   EXPECT_EQ(head->collision_array[0]->name, "ellipsoid:head");
+  EXPECT_EQ(head->collision_array[1]->name, "capsule:face");
+  EXPECT_EQ(head->collision_array[4]->name, "capsule:nose");
   ASSERT_EQ(head->collision_array[0]->geometry->type, urdf::Geometry::MESH);
   const auto& mesh = static_cast<const urdf::Mesh&>(*head->collision_array[0]->geometry);
   EXPECT_EQ(mesh.filename, "meshes/head.obj");

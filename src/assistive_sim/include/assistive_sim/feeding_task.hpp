@@ -77,6 +77,7 @@ class FeedingTask final : public Task {
   /// Read access for tests and the scripted controller (valid after reset()).
   const FeedingAssets& assets() const { return *assets_; }
   Eigen::Vector3d mouth_position() const { return person_.mouth(); }
+  const Eigen::Isometry3d& head_pose() const { return person_.head(); }  // world, human link 23
   const human_model::Impairment& impairment() const { return person_.impairment().impairment; }
   Eigen::Isometry3d spoon_pose() const;
   std::vector<Eigen::Vector3d> food_positions() const;

@@ -15,9 +15,12 @@ struct ScriptedFeedingConfig {
   double approach_distance = 0.08;  // m, in front of the mouth along the face normal
   double switch_distance = 0.02;    // m, to the approach point before going in
   double insertion = 0.005;         // m, aim this far past the mouth point
-  double food_height = 0.008;       // m, food centre above the bowl floor
-  double max_step = 0.05;           // m, largest Cartesian correction asked per step
-  double damping = 0.05;            // DLS damping lambda
+  // rad the spoon tips toward the face once at the mouth, so the food rolls off its front: the
+  // face stands where the mouth is (human_model's face) and stops the spoon at the lips.
+  double tip = 0.2;
+  double food_height = 0.008;  // m, food centre above the bowl floor
+  double max_step = 0.05;      // m, largest Cartesian correction asked per step
+  double damping = 0.05;       // DLS damping lambda
 };
 
 class ScriptedFeedingController final : public ScriptedController {
