@@ -16,8 +16,9 @@ constexpr double kTaperTop = 0.098;     // tool y, where the band begins
 constexpr double kRim = 0.1255;         // tool y
 constexpr double kFloorRadius = 0.033;  // inner, at the floor
 constexpr double kBandRadius = 0.042;   // inner, from kTaperTop to the rim
-constexpr double kFloorThickness =
-    0.01;  // m (the mesh's is 7 mm): a falling 5 mm sphere must not tunnel
+// m, thicker than the mesh's 7 mm floor (it reaches 3 mm below the mesh's bottom): a falling 5 mm
+// sphere must not tunnel through it.
+constexpr double kFloorThickness = 0.01;
 constexpr double kWallThickness = 0.005;
 constexpr int kSegments = 16;
 
