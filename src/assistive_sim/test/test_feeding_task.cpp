@@ -100,9 +100,8 @@ TEST_F(FeedingTaskTest, FoodDroppedIntoTheMouthIsEatenAndRewarded) {
   Eigen::VectorXd obs;
   task.reset(4, obs);
   // A sphere falls 5.9 cm in one 0.1 s control step: two rows of three (the head nearly upright
-  // on this seed), released 5.9 and 7 cm
-  // above points 2.2 cm in front of the mouth (clear of the nose, 1.2-1.6 cm out), end within
-  // 2.8 cm of it.
+  // on this seed), released 5.9 and 7 cm above points 2.2 cm in front of the mouth (clear of the
+  // nose, 1.2-1.6 cm out), end within 2.8 cm of it.
   Eigen::Vector3d front = task.head_pose().linear() * Eigen::Vector3d(0, -1, 0);
   front.z() = 0.0;
   front.normalize();
